@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+project(tirefit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TIREFIT_WERROR "Treat compiler warnings as errors" OFF)
+option(TIREFIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TIREFIT_BUILD_TESTS "Build the test suite" ON)
+option(TIREFIT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(TIREFIT_NATIVE "Tune for the build machine (-march=native)" OFF)
+
+find_package(Ceres 2.1 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(gflags REQUIRED)
+find_package(glog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Warnings apply to tirefit's own targets only.
+add_library(tirefit_warnings INTERFACE)
+target_compile_options(tirefit_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${TIREFIT_WERROR}>:-Werror>)
+if(TIREFIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TIREFIT_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_subdirectory(lib)
+add_subdirectory(apps)
+
+if(TIREFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TIREFIT_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()
+
+# Installed CMake package: find_package(tirefit) gives tirefit::tirefit.
+set(TIREFIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tirefit)
+install(EXPORT tirefitTargets NAMESPACE tirefit:: DESTINATION ${TIREFIT_CMAKE_DIR})
+configure_package_config_file(cmake/tirefitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tirefitConfig.cmake INSTALL_DESTINATION ${TIREFIT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tirefitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tirefitConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/tirefitConfigVersion.cmake DESTINATION ${TIREFIT_CMAKE_DIR})
+install(FILES datasets/beckman-ferrari-fx.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/tirefit/datasets)

@@ -1,0 +1,39 @@
+#ifndef TIREFIT_APPS_COMMAND_LINE_H_
+#define TIREFIT_APPS_COMMAND_LINE_H_
+
+#include <string>
+#include <vector>
+
+#include "tirefit/status.h"
+
+namespace tirefit::cli {
+
+/// A subcommand: its name, what it does and which flags it takes.
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* usage;
+  std::vector<const char*> flags;
+  int (*run)();
+};
+
+/// Sets the gflags of `command` from argv[first..]: "--name=value",
+/// "--name value" is not accepted (a value must follow '='), "--flag" and
+/// "--noflag" for booleans. Unknown flags, flags of other subcommands,
+/// positional arguments and unparsable values give kInvalidInput naming
+/// the flag. Sets *help when --help is among the arguments.
+Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
+
+/// The help text of one subcommand: usage and its flags with defaults.
+std::string CommandHelp(const Command& command);
+
+/// Maps a Status to the CLI's exit code: 0 ok, 2 bad input or usage, 1 a
+/// numerical failure.
+int ExitCode(const Status& status);
+
+/// Prints "tirefit: message" on stderr and returns ExitCode(status).
+int Fail(const Status& status);
+
+}  // namespace tirefit::cli
+
+#endif  // TIREFIT_APPS_COMMAND_LINE_H_

@@ -1,0 +1,32 @@
+#include "flags.h"
+
+DEFINE_string(data, "",
+              "CSV file with a header line; default: the bundled Beckman data "
+              "(datasets/beckman-ferrari-fx.csv)");
+DEFINE_string(model, "",
+              "model: magic-trick, magic-trick-unscaled or pac89-fx (default: magic-trick; "
+              "pac89-fx for synth)");
+DEFINE_string(columns, "",
+              "VAR:COLUMN,... mapping model variables to CSV columns; defaults x:slip_ratio, "
+              "fz:fz, y:fx");
+DEFINE_string(grid, "",
+              "NAME=lo:hi:step,... grid axes, outermost loop first (default for magic-trick: "
+              "Beckman's A=9.5:9.75:0.125,B=30.5:31.5:0.125,P=2.25:2.5:0.125)");
+DEFINE_string(start, "",
+              "NAME=value,... start values (grid: values of the parameters not searched; fit: "
+              "the start; default: the model's start values)");
+DEFINE_string(fix, "", "NAME,... parameters the fit holds at their start values");
+DEFINE_string(json, "", "also write the result as JSON to this file");
+DEFINE_string(format, "console", "what to print on stdout: console, json or csv");
+DEFINE_bool(bounds, true, "keep fitted parameters within the model's bounds (--nobounds: free)");
+DEFINE_string(linear_solver, "dense-qr", "Ceres linear solver: dense-qr or dense-normal-cholesky");
+DEFINE_int32(max_iterations, 500, "most Ceres iterations");
+DEFINE_int32(threads, 0, "worker threads (0: every core)");
+DEFINE_bool(progress, true, "show grid progress on stderr when a search runs over a second");
+DEFINE_string(out, "", "output CSV file ('-' for stdout)");
+DEFINE_string(params, "", "NAME=value,... model parameters (default: the model's start values)");
+DEFINE_string(ranges, "",
+              "VAR=lo:hi:step,... input grid, outermost loop first (default: Beckman's "
+              "x=-0.2:0.2:0.02,fz=1:8000:500)");
+DEFINE_double(noise, 0.0, "standard deviation of Gaussian noise added to the output");
+DEFINE_uint64(seed, 1, "seed of the noise");

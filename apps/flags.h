@@ -1,0 +1,27 @@
+#ifndef TIREFIT_APPS_FLAGS_H_
+#define TIREFIT_APPS_FLAGS_H_
+
+#include <gflags/gflags.h>
+
+// The flags of the tirefit subcommands. Each subcommand accepts only the
+// flags its help lists (see command_line.cc).
+DECLARE_string(data);
+DECLARE_string(model);
+DECLARE_string(columns);
+DECLARE_string(grid);
+DECLARE_string(start);
+DECLARE_string(fix);
+DECLARE_string(json);
+DECLARE_string(format);
+DECLARE_bool(bounds);
+DECLARE_string(linear_solver);
+DECLARE_int32(max_iterations);
+DECLARE_int32(threads);
+DECLARE_bool(progress);
+DECLARE_string(out);
+DECLARE_string(params);
+DECLARE_string(ranges);
+DECLARE_double(noise);
+DECLARE_uint64(seed);
+
+#endif  // TIREFIT_APPS_FLAGS_H_

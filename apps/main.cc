@@ -1,0 +1,101 @@
+// tirefit: identify tire-model parameters from data.
+//
+//   tirefit compare   grid search, then Ceres from the grid's best cell
+//   tirefit grid      the archaeological grid search alone
+//   tirefit fit       the Ceres fit alone
+//   tirefit synth     write a synthetic dataset
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include <glog/logging.h>
+
+#include "command_line.h"
+#include "commands.h"
+#include "tirefit/version.h"
+
+namespace tirefit::cli {
+namespace {
+
+#define TIREFIT_DATA_FLAGS "data", "model", "columns"
+#define TIREFIT_OUTPUT_FLAGS "json", "format"
+#define TIREFIT_FIT_FLAGS "fix", "bounds", "linear_solver", "max_iterations"
+
+const Command kCommands[] = {
+    {"compare",
+     "Runs the archaeological grid search, then a Ceres fit started from the grid's best cell, "
+     "on the same data, and prints them side by side. With no flags: Beckman's grid and model "
+     "on the bundled Beckman data.",
+     "tirefit compare [--data=CSV] [--model=NAME] [--grid=A=lo:hi:step,...] [flags]",
+     {TIREFIT_DATA_FLAGS, "grid", "start", TIREFIT_FIT_FLAGS, "threads", "progress",
+      TIREFIT_OUTPUT_FLAGS},
+     &RunCompare},
+    {"grid",
+     "Evaluates chi-square at every cell of a grid over some of the model's parameters (the "
+     "others fixed at --start) and reports the best cell and each improvement in loop order.",
+     "tirefit grid [--data=CSV] [--model=NAME] --grid=NAME=lo:hi:step,... [flags]",
+     {TIREFIT_DATA_FLAGS, "grid", "start", "threads", "progress", TIREFIT_OUTPUT_FLAGS},
+     &RunGrid},
+    {"fit",
+     "Fits the model to the data by Ceres least squares (auto-diff residuals), from --start.",
+     "tirefit fit [--data=CSV] [--model=NAME] [--start=NAME=v,...] [--fix=NAME,...] [flags]",
+     {TIREFIT_DATA_FLAGS, "start", TIREFIT_FIT_FLAGS, "threads", TIREFIT_OUTPUT_FLAGS},
+     &RunFit},
+    {"synth",
+     "Writes a dataset: the model evaluated over the full grid of its inputs (first input "
+     "outermost), optionally with seeded Gaussian noise. With no flags but --out: Beckman's "
+     "Ferrari grid, byte for byte datasets/beckman-ferrari-fx.csv.",
+     "tirefit synth --out=CSV [--model=NAME] [--params=NAME=v,...] [--ranges=VAR=lo:hi:step,...] "
+     "[--noise=SIGMA --seed=N]",
+     {"model", "params", "ranges", "columns", "noise", "seed", "out"},
+     &RunSynth},
+};
+
+void PrintUsage(std::FILE* stream) {
+  std::fprintf(stream, "usage: tirefit COMMAND [--flag=value ...]\n\ncommands:\n");
+  for (const Command& command : kCommands) {
+    std::fprintf(stream, "  %-8s %.*s\n", command.name,
+                 static_cast<int>(std::strcspn(command.summary, ".")), command.summary);
+  }
+  std::fprintf(stream, "\n'tirefit COMMAND --help' lists a command's flags.\n");
+}
+
+int Main(int argc, char** argv) {
+  if (argc < 2) {
+    PrintUsage(stderr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintUsage(stdout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::printf("tirefit %s\n", Version());
+    return 0;
+  }
+  for (const Command& command : kCommands) {
+    if (name != command.name) continue;
+    bool help = false;
+    Status status = ParseFlags(command, argc, argv, 2, &help);
+    if (help) {
+      std::fputs(CommandHelp(command).c_str(), stdout);
+      return 0;
+    }
+    if (!status.ok()) return Fail(status);
+    return command.run();
+  }
+  std::fprintf(stderr, "tirefit: unknown command '%s'\n", name.c_str());
+  PrintUsage(stderr);
+  return 2;
+}
+
+}  // namespace
+}  // namespace tirefit::cli
+
+int main(int argc, char** argv) {
+  FLAGS_logtostderr = true;
+  google::InitGoogleLogging(argv[0]);
+  return tirefit::cli::Main(argc, argv);
+}

@@ -1,0 +1,36 @@
+add_library(tirefit
+  src/csv.cc
+  src/dataset.cc
+  src/file_io.cc
+  src/fit.cc
+  src/fit_data.cc
+  src/grid_search.cc
+  src/magic_trick.cc
+  src/model_info.cc
+  src/model_registry.cc
+  src/model_variables.cc
+  src/numbers.cc
+  src/pacejka89_fx.cc
+  src/parameter_spec.cc
+  src/range.cc
+  src/reporter.cc
+  src/residual_stats.cc
+  src/split.cc
+  src/synth.cc
+  src/version.cc
+)
+add_library(tirefit::tirefit ALIAS tirefit)
+target_include_directories(tirefit PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tirefit PUBLIC cxx_std_17)
+target_compile_definitions(tirefit PRIVATE TIREFIT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tirefit
+  PUBLIC Ceres::ceres Eigen3::Eigen Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tirefit_warnings>)
+set_target_properties(tirefit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS tirefit EXPORT tirefitTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tirefit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,74 @@
+#ifndef TIREFIT_FIT_H_
+#define TIREFIT_FIT_H_
+
+#include <string>
+#include <vector>
+
+#include "tirefit/fit_data.h"
+#include "tirefit/model.h"
+#include "tirefit/residual_stats.h"
+#include "tirefit/status.h"
+
+namespace tirefit {
+
+/// The dense linear solver for the Gauss-Newton / Levenberg-Marquardt steps.
+/// Tire models have few parameters and many rows: QR is the most robust,
+/// normal-equation Cholesky is faster on tall problems.
+enum class LinearSolver { kDenseQr, kDenseNormalCholesky };
+
+const char* LinearSolverToString(LinearSolver solver);
+/// Accepts "dense-qr" and "dense-normal-cholesky"; false for anything else.
+bool StringToLinearSolver(const std::string& text, LinearSolver* solver);
+
+/// A Ceres least-squares fit of a model to data, min Σ (y − F(params))².
+struct FitOptions {
+  /// Start values of all parameters (model order). Empty: the model's starts.
+  std::vector<double> start;
+  /// Parameters held at their start values (indices, model order).
+  std::vector<int> fixed;
+  /// Keep free parameters within the model's bounds.
+  bool use_bounds = true;
+  LinearSolver linear_solver = LinearSolver::kDenseQr;
+  int max_iterations = 500;
+  /// Ceres' tolerances. Its defaults (1e-6, 1e-8, 1e-10) stop several
+  /// significant digits short of the optimum on tire data; these converge
+  /// to the optimum within round-off.
+  double function_tolerance = 1e-15;
+  double gradient_tolerance = 1e-15;
+  double parameter_tolerance = 1e-14;
+  /// Residuals per residual block: one block per row costs an order of
+  /// magnitude more time on large data.
+  int rows_per_block = 1024;
+  /// Threads for residual and Jacobian evaluation; 0 uses every core.
+  int num_threads = 0;
+
+  bool IsValid(const ModelInfo& model, std::string* error) const;
+};
+
+struct FitSummary {
+  std::vector<double> parameters;  ///< Final values, all parameters, model order.
+  double initial_chi2 = 0.0;
+  double chi2 = 0.0;
+  ResidualStats stats;
+  int iterations = 0;
+  std::string termination;  ///< Ceres' termination type, e.g. "CONVERGENCE".
+  std::string message;      ///< Ceres' message.
+  bool converged = false;   ///< Ceres reported CONVERGENCE and the result is finite.
+  double seconds = 0.0;
+  int64_t num_rows = 0;
+  int num_free_parameters = 0;
+
+  std::string BriefReport() const;
+  std::string FullReport(const ModelInfo& model) const;
+};
+
+/// Runs the fit. Returns kInvalidInput for invalid options (or fewer rows than
+/// free parameters), kNumericalFailure when the start or the result is not
+/// finite. A fit that ran but did not converge returns Ok with
+/// summary->converged == false.
+Status Fit(const Model& model, const FitData& data, const FitOptions& options,
+           FitSummary* summary);
+
+}  // namespace tirefit
+
+#endif  // TIREFIT_FIT_H_

@@ -1,0 +1,49 @@
+#ifndef TIREFIT_MODEL_H_
+#define TIREFIT_MODEL_H_
+
+#include <string>
+#include <vector>
+
+#include "tirefit/fit_data.h"
+#include "tirefit/model_info.h"
+
+namespace ceres {
+class Problem;
+}  // namespace ceres
+
+namespace tirefit {
+
+/// A tire model as the search and fit machinery see it: one templated formula
+/// (MagicTrick, Pacejka89Fx, ...) behind a uniform interface. Every method
+/// evaluates that same formula: with doubles for Evaluate and ChiSquare, with
+/// ceres::Jet for the auto-differentiated residuals.
+class Model {
+ public:
+  virtual ~Model() = default;
+
+  virtual const ModelInfo& info() const = 0;
+
+  /// The model output for one row of inputs.
+  virtual double Evaluate(const double* params, const double* inputs) const = 0;
+
+  /// χ²(params) = Σ_r (y_r − F(params, inputs_r))².
+  virtual double ChiSquare(const double* params, const FitData& data) const = 0;
+
+  /// Adds the residuals y_r − F(params, inputs_r) of all rows to `problem`,
+  /// `rows_per_block` rows to a residual block, all on the one parameter
+  /// block `params` (of info().num_parameters() doubles, which must outlive
+  /// the problem, as must `data`).
+  virtual void AddResiduals(const FitData& data, int rows_per_block, double* params,
+                            ceres::Problem* problem) const = 0;
+};
+
+/// The model called `name` ("magic-trick", "magic-trick-unscaled",
+/// "pac89-fx"), or nullptr.
+const Model* FindModel(const std::string& name);
+
+/// Names of all models, for help texts and errors.
+std::vector<std::string> ModelNames();
+
+}  // namespace tirefit
+
+#endif  // TIREFIT_MODEL_H_

@@ -1,0 +1,35 @@
+#ifndef TIREFIT_PARAMETER_SPEC_H_
+#define TIREFIT_PARAMETER_SPEC_H_
+
+#include <string>
+#include <vector>
+
+#include "tirefit/model_info.h"
+#include "tirefit/range.h"
+#include "tirefit/status.h"
+
+namespace tirefit {
+
+/// Parses "NAME=value,NAME=value" (the --start and --params flags) and
+/// overwrites those entries of `values` (sized to the model's parameters).
+Status ParseParameterValues(const std::string& spec, const std::string& flag,
+                            const ModelInfo& model, std::vector<double>* values);
+
+/// Parses "NAME,NAME" (the --fix flag) into parameter indices.
+Status ParseParameterNames(const std::string& spec, const std::string& flag,
+                           const ModelInfo& model, std::vector<int>* indices);
+
+/// One axis of an archaeological grid: a parameter and its values.
+struct GridAxis {
+  int parameter = 0;
+  Range range;
+};
+
+/// Parses "NAME=lo:hi:step,NAME=lo:hi:step" (the --grid flag). The order
+/// given is the loop order: the first axis is the outermost loop.
+Status ParseGridAxes(const std::string& spec, const std::string& flag, const ModelInfo& model,
+                     std::vector<GridAxis>* axes);
+
+}  // namespace tirefit
+
+#endif  // TIREFIT_PARAMETER_SPEC_H_

@@ -1,0 +1,195 @@
+#include "tirefit/fit.h"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+#include <glog/logging.h>
+
+#include "numbers.h"
+#include "thread_count.h"
+
+namespace tirefit {
+namespace {
+
+bool AllFinite(const std::vector<double>& values) {
+  for (double value : values) {
+    if (!std::isfinite(value)) return false;
+  }
+  return true;
+}
+
+ceres::LinearSolverType ToCeres(LinearSolver solver) {
+  switch (solver) {
+    case LinearSolver::kDenseQr:
+      return ceres::DENSE_QR;
+    case LinearSolver::kDenseNormalCholesky:
+      return ceres::DENSE_NORMAL_CHOLESKY;
+  }
+  LOG(FATAL) << "unknown linear solver";
+  return ceres::DENSE_QR;
+}
+
+ceres::Solver::Options SolverOptions(const FitOptions& options) {
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ToCeres(options.linear_solver);
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.gradient_tolerance = options.gradient_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.num_threads = ResolveThreadCount(options.num_threads);
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  return solver;
+}
+
+std::vector<bool> FixedMask(const FitOptions& options, int num_parameters) {
+  std::vector<bool> fixed(static_cast<size_t>(num_parameters), false);
+  for (int index : options.fixed) fixed[static_cast<size_t>(index)] = true;
+  return fixed;
+}
+
+}  // namespace
+
+const char* LinearSolverToString(LinearSolver solver) {
+  switch (solver) {
+    case LinearSolver::kDenseQr:
+      return "dense-qr";
+    case LinearSolver::kDenseNormalCholesky:
+      return "dense-normal-cholesky";
+  }
+  return "unknown";
+}
+
+bool StringToLinearSolver(const std::string& text, LinearSolver* solver) {
+  for (LinearSolver candidate : {LinearSolver::kDenseQr, LinearSolver::kDenseNormalCholesky}) {
+    if (text == LinearSolverToString(candidate)) {
+      *solver = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FitOptions::IsValid(const ModelInfo& model, std::string* error) const {
+  const int n = model.num_parameters();
+  if (!start.empty() && static_cast<int>(start.size()) != n) {
+    *error = "fit: start must hold all " + std::to_string(n) + " parameters of " + model.name;
+    return false;
+  }
+  if (!AllFinite(start)) {
+    *error = "fit: a start value is not finite";
+    return false;
+  }
+  std::set<int> seen;
+  for (int index : fixed) {
+    if (index < 0 || index >= n || !seen.insert(index).second) {
+      *error = "fit: fixed parameter index " + std::to_string(index) + " is out of range or repeated";
+      return false;
+    }
+  }
+  if (static_cast<int>(fixed.size()) == n) {
+    *error = "fit: every parameter is fixed, nothing to fit";
+    return false;
+  }
+  if (use_bounds) {
+    const std::vector<double> values = start.empty() ? model.StartValues() : start;
+    const std::vector<bool> mask = FixedMask(*this, n);
+    for (int i = 0; i < n; ++i) {
+      const ParameterInfo& p = model.parameters[i];
+      if (!mask[static_cast<size_t>(i)] && (values[i] < p.lower || values[i] > p.upper)) {
+        *error = "fit: start " + p.name + " = " + FormatShortest(values[i]) +
+                 " is outside its bounds " + FormatShortest(p.lower) + ".." +
+                 FormatShortest(p.upper) + " (fit without bounds to allow it)";
+        return false;
+      }
+    }
+  }
+  if (max_iterations <= 0 || rows_per_block <= 0 || num_threads < 0) {
+    *error = "fit: max_iterations and rows_per_block must be > 0, num_threads >= 0";
+    return false;
+  }
+  if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) ||
+      !(parameter_tolerance >= 0.0)) {
+    *error = "fit: tolerances must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+Status Fit(const Model& model, const FitData& data, const FitOptions& options,
+           FitSummary* summary) {
+  const ModelInfo& info = model.info();
+  std::string error;
+  if (!options.IsValid(info, &error)) return Status::InvalidInput(error);
+  CHECK_EQ(data.num_inputs, info.num_inputs());
+  const int n = info.num_parameters();
+  *summary = FitSummary();
+  summary->num_rows = data.num_rows();
+  summary->num_free_parameters = n - static_cast<int>(options.fixed.size());
+  if (summary->num_rows < summary->num_free_parameters) {
+    return Status::InvalidInput("fit: " + std::to_string(summary->num_rows) +
+                                " rows cannot determine " +
+                                std::to_string(summary->num_free_parameters) + " free parameters");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> params = options.start.empty() ? info.StartValues() : options.start;
+  summary->initial_chi2 = model.ChiSquare(params.data(), data);
+  if (!std::isfinite(summary->initial_chi2)) {
+    return Status::NumericalFailure("fit: the model is not finite at the start values");
+  }
+
+  ceres::Problem problem;
+  model.AddResiduals(data, options.rows_per_block, params.data(), &problem);
+  if (!options.fixed.empty()) {
+    problem.SetManifold(params.data(), new ceres::SubsetManifold(n, options.fixed));
+  }
+  const std::vector<bool> fixed = FixedMask(options, n);
+  for (int i = 0; options.use_bounds && i < n; ++i) {
+    if (fixed[static_cast<size_t>(i)]) continue;
+    problem.SetParameterLowerBound(params.data(), i, info.parameters[i].lower);
+    problem.SetParameterUpperBound(params.data(), i, info.parameters[i].upper);
+  }
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(SolverOptions(options), &problem, &ceres_summary);
+
+  summary->parameters = params;
+  summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary->termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
+  summary->message = ceres_summary.message;
+  summary->stats = ComputeResidualStats(model, params, data);
+  summary->chi2 = summary->stats.chi2;
+  summary->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!AllFinite(params) || !std::isfinite(summary->chi2)) {
+    return Status::NumericalFailure("fit: the result is not finite (" + summary->message + ")");
+  }
+  summary->converged = ceres_summary.termination_type == ceres::CONVERGENCE;
+  return Status::Ok();
+}
+
+std::string FitSummary::BriefReport() const {
+  std::ostringstream out;
+  out << "Ceres fit: " << termination << " after " << iterations << " iterations, chi2 "
+      << FormatShortest(initial_chi2) << " -> " << FormatShortest(chi2) << ", " << seconds << " s";
+  return out.str();
+}
+
+std::string FitSummary::FullReport(const ModelInfo& model) const {
+  std::ostringstream out;
+  out << BriefReport() << "\n";
+  out << "Rows: " << num_rows << ", free parameters: " << num_free_parameters
+      << ", converged: " << (converged ? "yes" : "no") << "\n";
+  out << "Ceres: " << message << "\n";
+  for (int i = 0; i < model.num_parameters(); ++i) {
+    out << "  " << model.parameters[i].name << " = " << FormatShortest(parameters[i]) << "\n";
+  }
+  out << "RMS error " << stats.rms << ", max |error| " << stats.max_abs_error << "\n";
+  return out.str();
+}
+
+}  // namespace tirefit

@@ -1,0 +1,212 @@
+#include "tirefit/grid_search.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <glog/logging.h>
+
+#include "numbers.h"
+#include "thread_count.h"
+
+namespace tirefit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Model evaluations per block of cells handed to the threads: large enough
+// to amortise starting them, small enough to report progress and keep the
+// block's χ² array small.
+constexpr int64_t kEvaluationsPerBlock = 1 << 24;
+
+// The cells of a grid in loop order (the last axis varies fastest), each
+// decoded into a full parameter vector.
+class GridCells {
+ public:
+  GridCells(const GridSearchOptions& options, const std::vector<double>& base)
+      : base_(base) {
+    for (const GridAxis& axis : options.axes) {
+      parameters_.push_back(axis.parameter);
+      values_.push_back(axis.range.Values());
+    }
+  }
+
+  int64_t count() const {
+    int64_t total = 1;
+    for (const auto& values : values_) total *= static_cast<int64_t>(values.size());
+    return total;
+  }
+
+  void Decode(int64_t cell, std::vector<double>* params) const {
+    *params = base_;
+    for (size_t a = values_.size(); a-- > 0;) {
+      const int64_t size = static_cast<int64_t>(values_[a].size());
+      (*params)[parameters_[a]] = values_[a][static_cast<size_t>(cell % size)];
+      cell /= size;
+    }
+  }
+
+ private:
+  std::vector<double> base_;
+  std::vector<int> parameters_;
+  std::vector<std::vector<double>> values_;
+};
+
+// χ² of cells [begin, end) into chi2[0 .. end − begin), split over threads.
+void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cells, int64_t begin,
+                   int64_t end, int num_threads, std::vector<double>* chi2) {
+  chi2->resize(static_cast<size_t>(end - begin));
+  auto work = [&](int64_t first, int64_t last) {
+    std::vector<double> params;
+    for (int64_t c = first; c < last; ++c) {
+      cells.Decode(c, &params);
+      (*chi2)[static_cast<size_t>(c - begin)] = model.ChiSquare(params.data(), data);
+    }
+  };
+  const int64_t n = end - begin;
+  const int threads = static_cast<int>(std::min<int64_t>(num_threads, n));
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) {
+    workers.emplace_back(work, begin + n * t / threads, begin + n * (t + 1) / threads);
+  }
+  work(begin, begin + n / threads);
+  for (std::thread& worker : workers) worker.join();
+}
+
+}  // namespace
+
+bool GridSearchOptions::IsValid(const ModelInfo& model, std::string* error) const {
+  if (axes.empty()) {
+    *error = "grid: no parameter to search";
+    return false;
+  }
+  if (!fixed_values.empty() && static_cast<int>(fixed_values.size()) != model.num_parameters()) {
+    *error = "grid: fixed_values must hold all " + std::to_string(model.num_parameters()) +
+             " parameters of " + model.name;
+    return false;
+  }
+  for (double value : fixed_values) {
+    if (!std::isfinite(value)) {
+      *error = "grid: a fixed parameter value is not finite";
+      return false;
+    }
+  }
+  std::set<int> seen;
+  double cells = 1.0;
+  for (const GridAxis& axis : axes) {
+    if (axis.parameter < 0 || axis.parameter >= model.num_parameters() ||
+        !seen.insert(axis.parameter).second) {
+      *error = "grid: parameter index " + std::to_string(axis.parameter) +
+               " is out of range or repeated";
+      return false;
+    }
+    const Range& r = axis.range;
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || !(r.step > 0.0) || r.hi < r.lo) {
+      *error = "grid: range " + r.ToString() + " of " + model.parameters[axis.parameter].name +
+               " is not lo <= hi with step > 0";
+      return false;
+    }
+    cells *= static_cast<double>(r.size());
+  }
+  if (cells > 1e15) {
+    *error = "grid: more than 10^15 cells";
+    return false;
+  }
+  if (num_threads < 0) {
+    *error = "grid: num_threads must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+Status GridSearch(const Model& model, const FitData& data, const GridSearchOptions& options,
+                  GridSearchSummary* summary) {
+  const ModelInfo& info = model.info();
+  std::string error;
+  if (!options.IsValid(info, &error)) return Status::InvalidInput(error);
+  if (data.num_rows() < static_cast<int64_t>(options.axes.size())) {
+    return Status::InvalidInput("grid: " + std::to_string(data.num_rows()) +
+                                " rows cannot determine " + std::to_string(options.axes.size()) +
+                                " parameters");
+  }
+  CHECK_EQ(data.num_inputs, info.num_inputs());
+  const Clock::time_point start = Clock::now();
+  const GridCells cells(options, options.fixed_values.empty() ? info.StartValues()
+                                                              : options.fixed_values);
+  *summary = GridSearchSummary();
+  summary->num_threads = ResolveThreadCount(options.num_threads);
+  summary->cells = cells.count();
+  summary->evaluations = summary->cells * data.num_rows();
+  summary->chi2 = std::numeric_limits<double>::infinity();
+
+  const int64_t block = std::max<int64_t>(1, kEvaluationsPerBlock / std::max<int64_t>(1, data.num_rows()));
+  std::vector<double> chi2;
+  std::vector<double> params;
+  double last_progress = 0.0;
+  for (int64_t begin = 0; begin < summary->cells; begin += block) {
+    const int64_t end = std::min(begin + block, summary->cells);
+    EvaluateBlock(model, data, cells, begin, end, summary->num_threads, &chi2);
+    for (int64_t c = begin; c < end; ++c) {
+      const double value = chi2[static_cast<size_t>(c - begin)];
+      if (!std::isfinite(value)) {
+        ++summary->non_finite_cells;
+      } else if (value < summary->chi2) {
+        cells.Decode(c, &params);
+        summary->chi2 = value;
+        summary->parameters = params;
+        summary->trace.push_back({value, params});
+      }
+    }
+    const double elapsed = SecondsSince(start);
+    if (options.show_progress && elapsed > 1.0 && elapsed - last_progress >= 1.0) {
+      last_progress = elapsed;
+      std::fprintf(stderr, "grid: %lld of %lld cells (%.0f%%), best chi2 %.6g, %.1f s\n",
+                   static_cast<long long>(end), static_cast<long long>(summary->cells),
+                   100.0 * static_cast<double>(end) / static_cast<double>(summary->cells),
+                   summary->chi2, elapsed);
+    }
+  }
+  summary->seconds = SecondsSince(start);
+  if (summary->parameters.empty()) {
+    return Status::NumericalFailure("grid: no cell of the " + std::to_string(summary->cells) +
+                                    " has a finite chi-square");
+  }
+  summary->stats = ComputeResidualStats(model, summary->parameters, data);
+  return Status::Ok();
+}
+
+std::string GridSearchSummary::BriefReport() const {
+  std::ostringstream out;
+  out << "Grid search: " << cells << " cells, " << evaluations << " evaluations, best chi2 "
+      << FormatShortest(chi2) << ", " << seconds << " s";
+  return out.str();
+}
+
+std::string GridSearchSummary::FullReport(const ModelInfo& model) const {
+  std::ostringstream out;
+  out << BriefReport() << "\n";
+  out << "Threads: " << num_threads << "; cells with a non-finite chi2: " << non_finite_cells
+      << "\n";
+  out << "Improvements (chi2, " << model.ParameterList() << "):\n";
+  for (const GridImprovement& step : trace) {
+    out << "  {" << FormatShortest(step.chi2);
+    for (double value : step.parameters) out << ", " << FormatShortest(value);
+    out << "}\n";
+  }
+  out << "Best cell:\n";
+  for (int i = 0; i < model.num_parameters(); ++i) {
+    out << "  " << model.parameters[i].name << " = " << FormatShortest(parameters[i]) << "\n";
+  }
+  out << "RMS error " << stats.rms << ", max |error| " << stats.max_abs_error << "\n";
+  return out.str();
+}
+
+}  // namespace tirefit

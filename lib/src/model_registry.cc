@@ -1,0 +1,78 @@
+#include <algorithm>
+#include <memory>
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/problem.h>
+#include <glog/logging.h>
+
+#include "block_residual.h"
+#include "tirefit/magic_trick.h"
+#include "tirefit/model.h"
+#include "tirefit/pacejka89_fx.h"
+
+namespace tirefit {
+namespace {
+
+// Puts one templated formula behind the Model interface. All three methods
+// call the same Formula::operator(), so evaluation, χ² and auto-diff can never
+// disagree.
+template <typename Formula>
+class FormulaModel final : public Model {
+ public:
+  const ModelInfo& info() const override { return Formula::Info(); }
+
+  double Evaluate(const double* params, const double* inputs) const override {
+    return Formula()(params, inputs);
+  }
+
+  double ChiSquare(const double* params, const FitData& data) const override {
+    const Formula formula;
+    double sum = 0.0;
+    const int64_t n = data.num_rows();
+    for (int64_t r = 0; r < n; ++r) {
+      const double residual = data.y[static_cast<size_t>(r)] - formula(params, data.row_inputs(r));
+      sum += residual * residual;
+    }
+    return sum;
+  }
+
+  void AddResiduals(const FitData& data, int rows_per_block, double* params,
+                    ceres::Problem* problem) const override {
+    CHECK_GT(rows_per_block, 0);
+    CHECK_EQ(data.num_inputs, static_cast<int>(Formula::kNumInputs));
+    using Cost = ceres::AutoDiffCostFunction<BlockResidual<Formula>, ceres::DYNAMIC,
+                                             Formula::kNumParameters>;
+    for (int64_t begin = 0; begin < data.num_rows(); begin += rows_per_block) {
+      const int64_t end = std::min<int64_t>(begin + rows_per_block, data.num_rows());
+      problem->AddResidualBlock(
+          new Cost(new BlockResidual<Formula>(data, begin, end), static_cast<int>(end - begin)),
+          nullptr, params);
+    }
+  }
+};
+
+const std::vector<const Model*>& Registry() {
+  static const FormulaModel<MagicTrick> magic_trick;
+  static const FormulaModel<MagicTrickUnscaled> magic_trick_unscaled;
+  static const FormulaModel<Pacejka89Fx> pacejka89_fx;
+  static const std::vector<const Model*> models = {&magic_trick, &magic_trick_unscaled,
+                                                   &pacejka89_fx};
+  return models;
+}
+
+}  // namespace
+
+const Model* FindModel(const std::string& name) {
+  for (const Model* model : Registry()) {
+    if (model->info().name == name) return model;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> ModelNames() {
+  std::vector<std::string> names;
+  for (const Model* model : Registry()) names.push_back(model->info().name);
+  return names;
+}
+
+}  // namespace tirefit

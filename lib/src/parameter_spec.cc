@@ -1,0 +1,84 @@
+#include "tirefit/parameter_spec.h"
+
+#include <set>
+
+#include "split.h"
+
+namespace tirefit {
+namespace {
+
+// Splits "NAME=rest" and resolves NAME against the model.
+Status SplitAssignment(const std::string& item, const std::string& flag, const ModelInfo& model,
+                       int* index, std::string* rest) {
+  const size_t equals = item.find('=');
+  if (equals == std::string::npos) {
+    return Status::InvalidInput(flag + ": '" + item + "' is not NAME=VALUE");
+  }
+  const std::string name = item.substr(0, equals);
+  *index = model.FindParameter(name);
+  if (*index < 0) {
+    return Status::InvalidInput(flag + ": model " + model.name + " has no parameter '" + name +
+                                "' (parameters: " + model.ParameterList() + ")");
+  }
+  *rest = item.substr(equals + 1);
+  return Status::Ok();
+}
+
+Status DuplicateError(const std::string& flag, const ModelInfo& model, int index) {
+  return Status::InvalidInput(flag + ": parameter '" + model.parameters[index].name +
+                              "' given twice");
+}
+
+}  // namespace
+
+Status ParseParameterValues(const std::string& spec, const std::string& flag,
+                            const ModelInfo& model, std::vector<double>* values) {
+  std::set<int> seen;
+  for (const std::string& item : SplitList(spec)) {
+    int index = 0;
+    std::string text;
+    Status status = SplitAssignment(item, flag, model, &index, &text);
+    if (!status.ok()) return status;
+    if (!seen.insert(index).second) return DuplicateError(flag, model, index);
+    status = ParseDouble(text, flag + " " + model.parameters[index].name, &(*values)[index]);
+    if (!status.ok()) return status;
+  }
+  return Status::Ok();
+}
+
+Status ParseParameterNames(const std::string& spec, const std::string& flag,
+                           const ModelInfo& model, std::vector<int>* indices) {
+  indices->clear();
+  for (const std::string& name : SplitList(spec)) {
+    const int index = model.FindParameter(name);
+    if (index < 0) {
+      return Status::InvalidInput(flag + ": model " + model.name + " has no parameter '" + name +
+                                  "' (parameters: " + model.ParameterList() + ")");
+    }
+    for (int seen : *indices) {
+      if (seen == index) return DuplicateError(flag, model, index);
+    }
+    indices->push_back(index);
+  }
+  return Status::Ok();
+}
+
+Status ParseGridAxes(const std::string& spec, const std::string& flag, const ModelInfo& model,
+                     std::vector<GridAxis>* axes) {
+  axes->clear();
+  std::set<int> seen;
+  for (const std::string& item : SplitList(spec)) {
+    GridAxis axis;
+    std::string text;
+    Status status = SplitAssignment(item, flag, model, &axis.parameter, &text);
+    if (!status.ok()) return status;
+    if (!seen.insert(axis.parameter).second) return DuplicateError(flag, model, axis.parameter);
+    status = ParseRange(text, flag + " " + model.parameters[axis.parameter].name, &axis.range);
+    if (!status.ok()) return status;
+    axes->push_back(axis);
+  }
+  if (axes->empty()) return Status::InvalidInput(flag + ": no parameter to search");
+  return Status::Ok();
+}
+
+}  // namespace tirefit

@@ -1,0 +1,84 @@
+#include "tirefit/range.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glog/logging.h>
+
+#include "numbers.h"
+#include "split.h"
+
+namespace tirefit {
+namespace {
+
+constexpr int64_t kMaxRangeSize = 1000000000000;  // 10^12
+
+// (hi − lo)/step may land a few ulps below a whole number that the user
+// meant exactly (0.2/0.1 → 1.9999999999999998); this slack absorbs that.
+constexpr double kCountSlack = 1e-9;
+
+double RoundTo15Digits(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.15g", value);
+  return std::strtod(buffer, nullptr);
+}
+
+}  // namespace
+
+int64_t Range::size() const {
+  if (hi == lo) return 1;
+  const double quotient = (hi - lo) / step;
+  return static_cast<int64_t>(std::floor(quotient + kCountSlack * std::max(1.0, quotient))) + 1;
+}
+
+double Range::value(int64_t k) const {
+  DCHECK_GE(k, 0);
+  DCHECK_LT(k, size());
+  return RoundTo15Digits(lo + static_cast<double>(k) * step);
+}
+
+std::vector<double> Range::Values() const {
+  std::vector<double> values(static_cast<size_t>(size()));
+  for (size_t k = 0; k < values.size(); ++k) values[k] = value(static_cast<int64_t>(k));
+  return values;
+}
+
+std::string Range::ToString() const {
+  return FormatShortest(lo) + ":" + FormatShortest(hi) + ":" + FormatShortest(step);
+}
+
+Status ParseRange(const std::string& text, const std::string& what, Range* range) {
+  std::vector<std::string> parts;
+  size_t begin = 0;
+  while (true) {
+    const size_t colon = text.find(':', begin);
+    parts.push_back(text.substr(begin, colon - begin));
+    if (colon == std::string::npos) break;
+    begin = colon + 1;
+  }
+  if (parts.size() != 1 && parts.size() != 3) {
+    return Status::InvalidInput(what + ": '" + text + "' is not lo:hi:step or a single value");
+  }
+  double values[3] = {0.0, 0.0, 1.0};
+  for (size_t i = 0; i < parts.size(); ++i) {
+    Status status = ParseDouble(parts[i], what, &values[i]);
+    if (!status.ok()) return status;
+  }
+  if (parts.size() == 1) values[1] = values[0];
+  const Range parsed{values[0], values[1], values[2]};
+  if (parsed.hi < parsed.lo) {
+    return Status::InvalidInput(what + ": '" + text + "' has hi < lo");
+  }
+  if (!(parsed.step > 0.0)) {
+    return Status::InvalidInput(what + ": '" + text + "' needs a step > 0");
+  }
+  const double quotient = (parsed.hi - parsed.lo) / parsed.step;
+  if (!(quotient < static_cast<double>(kMaxRangeSize))) {
+    return Status::InvalidInput(what + ": '" + text + "' has more than 10^12 values");
+  }
+  *range = parsed;
+  return Status::Ok();
+}
+
+}  // namespace tirefit
