@@ -1,1 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# tirefit_add_test(NAME): builds tests/NAME.cc against the library and
+# registers its GoogleTest cases with CTest.
+function(tirefit_add_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE tirefit GTest::gtest GTest::gtest_main glog::glog
+    nlohmann_json::nlohmann_json
+    tirefit_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+  target_compile_definitions(${name} PRIVATE
+    TIREFIT_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
+    TIREFIT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    TIREFIT_CLI="$<TARGET_FILE:tirefit_cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Library: data in -> model -> objective -> search / fit -> report out.
+tirefit_add_test(csv_test)
+tirefit_add_test(range_test)
+tirefit_add_test(parameter_spec_test)
+tirefit_add_test(fit_data_test)
+tirefit_add_test(magic_trick_test)
+tirefit_add_test(pacejka89_fx_test)
+tirefit_add_test(grid_search_test)
+tirefit_add_test(fit_test)
+tirefit_add_test(beckman_regression_test)
+tirefit_add_test(synth_test)
+tirefit_add_test(reporter_test)
+
+# The real binary.
+tirefit_add_test(cli_test)
+add_dependencies(cli_test tirefit_cli)

@@ -55,6 +55,8 @@ class CsvScanner {
   }
 
   int64_t line() const { return line_; }
+  // 1-based column of the current position.
+  int64_t column() const { return Column(pos_); }
   bool AtEnd() const { return pos_ >= text_.size(); }
   // True when the rest of the text is only line ends and blanks.
   bool RestIsBlank() const {
@@ -229,23 +231,27 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
   bool last = false;
   Field field;
   for (size_t j = 0; j < n; ++j) {
-    if (last) {
-      return scanner->Error(field.column, "expected " + std::to_string(n) + " cells, found " +
-                                              std::to_string(j) + " (ragged or truncated row)");
+    if (last) {  // the missing cell would start where the line ends
+      return scanner->Error(scanner->column(), "expected " + std::to_string(n) +
+                                                   " cells, found " + std::to_string(j) +
+                                                   " (ragged or truncated row)");
     }
     Status status = scanner->NextField(&field, &last);
     if (!status.ok()) return status;
-    if (j == 0 && field.text == names[0]) {
-      return scanner->Error(1, "header repeated in the middle of the data");
-    }
     double value = 0.0;
     status = ParseNumber(*scanner, field, names[j], &value);
-    if (!status.ok()) return status;
+    if (!status.ok()) {
+      // Only a non-number can be a repeated header: a column may be named "1".
+      if (j == 0 && field.text == names[0]) {
+        return scanner->Error(1, "header repeated in the middle of the data");
+      }
+      return status;
+    }
     (*columns)[j].push_back(value);
   }
-  if (!last) {
-    return scanner->Error(field.column, "expected " + std::to_string(n) +
-                                            " cells, found more (ragged row)");
+  if (!last) {  // the position is at the first cell too many
+    return scanner->Error(scanner->column(), "expected " + std::to_string(n) +
+                                                 " cells, found more (ragged row)");
   }
   scanner->NextLine();
   return Status::Ok();
@@ -255,7 +261,7 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
 
 Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset) {
   CsvScanner scanner(text, source);
-  if (scanner.RestIsBlank()) return Status::InvalidInput(source + ": file is empty");
+  if (scanner.RestIsBlank()) return Status::InvalidInput(source + ":1:1: file is empty");
   std::vector<std::string> names;
   Status status = ReadHeader(&scanner, &names);
   if (!status.ok()) return status;
@@ -272,7 +278,7 @@ Status ParseCsv(const std::string& text, const std::string& source, Dataset* dat
     if (!status.ok()) return status;
   }
   if (columns[0].empty()) {
-    return Status::InvalidInput(source + ":2: no data rows after the header");
+    return Status::InvalidInput(source + ":2:1: no data rows after the header");
   }
   *dataset = Dataset(source, 2);
   for (size_t j = 0; j < names.size(); ++j) {

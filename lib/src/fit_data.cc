@@ -92,6 +92,7 @@ Status MakeFitData(const Dataset& dataset, const ModelInfo& model, const ColumnM
   if (!status.ok()) return status;
 
   const std::vector<double>& slip = *inputs[0];
+  if (slip.empty()) return Status::InvalidInput(dataset.source() + ": no data rows");
   if (std::set<double>(slip.begin(), slip.end()).size() < 2) {
     return Status::InvalidInput(dataset.source() + ": every row has the same " +
                                 model.inputs[0].name + " = " + FormatShortest(slip[0]) +

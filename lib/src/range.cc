@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include <glog/logging.h>
 
@@ -15,8 +16,10 @@ namespace {
 constexpr int64_t kMaxRangeSize = 1000000000000;  // 10^12
 
 // (hi − lo)/step may land a few ulps below a whole number that the user
-// meant exactly (0.2/0.1 → 1.9999999999999998); this slack absorbs that.
-constexpr double kCountSlack = 1e-9;
+// meant exactly (0.2/0.1 → 1.9999999999999998, and 1000.3 − 1000.1 loses
+// digits to cancellation); this slack absorbs that many ulps of the operands
+// and no more, so that a range of 10^9 values does not gain one.
+constexpr double kUlpSlack = 64 * std::numeric_limits<double>::epsilon();
 
 double RoundTo15Digits(double value) {
   char buffer[32];
@@ -29,7 +32,8 @@ double RoundTo15Digits(double value) {
 int64_t Range::size() const {
   if (hi == lo) return 1;
   const double quotient = (hi - lo) / step;
-  return static_cast<int64_t>(std::floor(quotient + kCountSlack * std::max(1.0, quotient))) + 1;
+  const double slack = kUlpSlack * ((std::abs(lo) + std::abs(hi)) / step + quotient);
+  return static_cast<int64_t>(std::floor(quotient + slack)) + 1;
 }
 
 double Range::value(int64_t k) const {
@@ -74,7 +78,7 @@ Status ParseRange(const std::string& text, const std::string& what, Range* range
     return Status::InvalidInput(what + ": '" + text + "' needs a step > 0");
   }
   const double quotient = (parsed.hi - parsed.lo) / parsed.step;
-  if (!(quotient < static_cast<double>(kMaxRangeSize))) {
+  if (!(quotient < static_cast<double>(kMaxRangeSize)) || parsed.size() > kMaxRangeSize) {
     return Status::InvalidInput(what + ": '" + text + "' has more than 10^12 values");
   }
   *range = parsed;

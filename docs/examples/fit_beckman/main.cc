@@ -1,0 +1,77 @@
+// fit_beckman: Beckman's archaeological grid on the Magic Trick, then a
+// Ceres fit started from the grid's best cell.
+//
+//   usage: fit_beckman DATA.csv
+//
+// Exit status: 0 on success, 2 on bad usage or unreadable/invalid data,
+// 1 when the grid or the fit fails numerically or the fit does not converge.
+
+#include <cstdio>
+#include <string>
+
+#include <tirefit/tirefit.h>
+
+namespace {
+
+int Fail(const tirefit::Status& status) {
+  std::fprintf(stderr, "fit_beckman: %s\n", status.message().c_str());
+  return status.code() == tirefit::StatusCode::kNumericalFailure ? 1 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fit_beckman DATA.csv\n");
+    return 2;
+  }
+
+  // 1. Data: a CSV with the columns slip_ratio, fz [N], fx [N].
+  tirefit::Dataset dataset;
+  tirefit::Status status = tirefit::ReadCsv(argv[1], &dataset);
+  if (!status.ok()) return Fail(status);
+
+  // 2. Model, and the data laid out for it (default columns: an empty map).
+  const tirefit::Model* model = tirefit::FindModel("magic-trick");
+  if (model == nullptr) {
+    std::fprintf(stderr, "fit_beckman: model magic-trick is not registered\n");
+    return 1;
+  }
+  tirefit::FitData data;
+  status = tirefit::MakeFitData(dataset, model->info(), tirefit::ColumnMap(), &data);
+  if (!status.ok()) return Fail(status);
+
+  // 3. Beckman's run[1/8., {9.5, 9.75}, {30.5, 31.5}, {2.25, 2.5}]:
+  //    A outermost, then B, then P, every axis stepped by 1/8.
+  using tirefit::MagicTrick;
+  tirefit::GridSearchOptions grid_options;
+  grid_options.axes = {
+      {MagicTrick::kA, tirefit::Range{9.5, 9.75, 0.125}},
+      {MagicTrick::kB, tirefit::Range{30.5, 31.5, 0.125}},
+      {MagicTrick::kP, tirefit::Range{2.25, 2.5, 0.125}},
+  };
+  tirefit::GridSearchSummary grid;
+  status = tirefit::GridSearch(*model, data, grid_options, &grid);
+  if (!status.ok()) return Fail(status);
+  std::printf("%s\n", grid.BriefReport().c_str());
+
+  // 4. Ceres from the grid's best cell, with the library's default
+  //    (tight) tolerances and the model's bounds.
+  tirefit::FitOptions fit_options;
+  fit_options.start = grid.parameters;
+  tirefit::FitSummary fit;
+  status = tirefit::Fit(*model, data, fit_options, &fit);
+  if (!status.ok()) return Fail(status);
+  std::printf("%s\n", fit.BriefReport().c_str());
+
+  const tirefit::ModelInfo& info = model->info();
+  for (int i = 0; i < info.num_parameters(); ++i) {
+    std::printf("  %s: grid %.6g, fit %.10g\n", info.parameters[i].name.c_str(),
+                grid.parameters[i], fit.parameters[i]);
+  }
+  if (!fit.converged) {
+    std::fprintf(stderr, "fit_beckman: the fit did not converge: %s\n", fit.message.c_str());
+    return 1;
+  }
+  return 0;
+}

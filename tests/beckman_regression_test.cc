@@ -1,0 +1,66 @@
+// Regression over the bundled Beckman dataset in the spirit of Ceres'
+// examples/nist.cc: certified values from an independent solver, reached
+// from several starts with each linear solver, judged by the log relative
+// error (the number of agreeing significant digits).
+//
+// Certified values: bench/peers/reference_optimum.py (numpy/scipy, run as
+// `/usr/bin/python3 bench/peers/reference_optimum.py`): scipy's
+// least_squares (lm and trf), curve_fit, then Gauss-Newton with long-double
+// residuals to a gradient of 1e-10. The scipy methods agree with these to
+// 4.5e-9 relative.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "test_data.h"
+
+namespace tirefit {
+namespace {
+
+constexpr double kCertified[3] = {9.5251159670456307, 30.613690624824816, 2.3920297951396838};
+constexpr double kCertifiedChi2 = 28839922.61557756;
+// Beckman's grid optimum, Part 29: chi2 = 2.89942e7 at (9.625, 31, 2.375).
+constexpr double kGridChi2 = 2.89942e7;
+
+double LogRelativeError(double actual, double expected) {
+  const double relative = std::abs(actual - expected) / std::abs(expected);
+  return relative == 0.0 ? 16.0 : -std::log10(relative);
+}
+
+struct Case {
+  std::vector<double> start;
+  LinearSolver solver;
+};
+
+class BeckmanRegression : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BeckmanRegression, ReachesTheCertifiedOptimum) {
+  const FitData data = testing::BeckmanData();
+  FitOptions options;
+  options.start = GetParam().start;
+  options.linear_solver = GetParam().solver;
+  FitSummary summary;
+  ASSERT_TRUE(Fit(*FindModel("magic-trick"), data, options, &summary).ok());
+  EXPECT_TRUE(summary.converged) << summary.message;
+  // The floor is 1e-6 relative (6 digits); ask for 7.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(LogRelativeError(summary.parameters[i], kCertified[i]), 7.0)
+        << "parameter " << i << " = " << summary.parameters[i];
+  }
+  EXPECT_GE(LogRelativeError(summary.chi2, kCertifiedChi2), 12.0) << summary.chi2;
+  // Strictly below the grid's best cell, by 0.53 %.
+  EXPECT_LT(summary.chi2, kGridChi2);
+  EXPECT_NEAR((kGridChi2 - summary.chi2) / kGridChi2, 0.00532, 0.00002);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    StartsAndSolvers, BeckmanRegression,
+    ::testing::Values(Case{{9.625, 31.0, 2.375}, LinearSolver::kDenseQr},
+                      Case{{9.625, 31.0, 2.375}, LinearSolver::kDenseNormalCholesky},
+                      Case{{10.0, 30.0, 2.5}, LinearSolver::kDenseQr},
+                      Case{{6.0, 20.0, 1.8}, LinearSolver::kDenseQr},
+                      Case{{14.0, 45.0, 3.5}, LinearSolver::kDenseNormalCholesky}));
+
+}  // namespace
+}  // namespace tirefit

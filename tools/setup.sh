@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian package that tirefit's build, tests and benchmarks
+# need. Idempotent: installs only what is missing, and runs apt-get update
+# only then.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libceres-dev libeigen3-dev libgflags-dev libgoogle-glog-dev
+  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
+  python3 python3-numpy python3-scipy
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$package")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+echo "tirefit setup: installing ${missing[*]}" >&2
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+  "${missing[@]}" >/dev/null

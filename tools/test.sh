@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, builds with warnings as
+# errors, runs every test, builds and runs the find_package example against
+# an installed tirefit, then builds and runs the suite again under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
+#
+#   tools/test.sh                 everything (what CI runs)
+#   tools/test.sh --no-sanitize   skip the sanitizer stage
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+sanitize=1
+for argument in "$@"; do
+  case "$argument" in
+    --no-sanitize) sanitize=0 ;;
+    *) echo "usage: tools/test.sh [--no-sanitize]" >&2; exit 2 ;;
+  esac
+done
+jobs=$(nproc)
+
+stage() { echo; echo "==== $* ===="; }
+
+"$root/tools/setup.sh"
+
+stage "build (Release, -Wall -Wextra -Werror)"
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTIREFIT_WERROR=ON >/dev/null
+cmake --build "$root/build" -j "$jobs"
+
+stage "tests"
+ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
+
+stage "installed package: find_package(tirefit) from an outside project"
+prefix="$root/build/install-test"
+rm -rf "$prefix" "$root/build/example"
+cmake --install "$root/build" --prefix "$prefix" >/dev/null
+cmake -S "$root/docs/examples/fit_beckman" -B "$root/build/example" -G Ninja \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$root/build/example"
+"$root/build/example/fit_beckman" "$root/datasets/beckman-ferrari-fx.csv"
+
+if ((sanitize)); then
+  stage "build (AddressSanitizer + UndefinedBehaviorSanitizer)"
+  cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTIREFIT_WERROR=ON -DTIREFIT_SANITIZE=ON -DTIREFIT_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$root/build-asan" -j "$jobs"
+  stage "tests under ASan + UBSan"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure
+fi
