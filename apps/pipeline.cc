@@ -67,6 +67,7 @@ Status MakeGridOptions(const ModelInfo& model, GridSearchOptions* options) {
   if (!status.ok()) return status;
   options->num_threads = FLAGS_threads;
   options->show_progress = FLAGS_progress;
+  if (FLAGS_threads < 0) return Status::InvalidInput("--threads: must be >= 0");
   std::string error;
   if (!options->IsValid(model, &error)) return Status::InvalidInput(error);
   return Status::Ok();

@@ -6,6 +6,7 @@ add_library(tirefit
   src/fit_data.cc
   src/grid_search.cc
   src/magic_trick.cc
+  src/magic_trick_kernel.cc
   src/model_info.cc
   src/model_registry.cc
   src/model_variables.cc

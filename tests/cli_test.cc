@@ -1,0 +1,558 @@
+// End-to-end tests of the real tirefit binary (TIREFIT_CLI), run through the
+// shell with stdout and stderr captured to files in a per-test directory.
+//
+// Where the expected values come from:
+//  - Beckman's article prints, for his grid A=9.5:9.75:0.125,
+//    B=30.5:31.5:0.125, P=2.25:2.5:0.125 (3 x 9 x 3 = 81 cells) on his
+//    Ferrari data, the best cell (9.625, 31.0, 2.375) with chi-square
+//    2.89942e7.
+//  - The bundled datasets/beckman-ferrari-fx.csv is that data: Genta's
+//    Ferrari Pacejka '89 set (b0 = 1.65, b2 = 1688, b4 = 229, b8 = -10, the
+//    other coefficients 0) evaluated on Beckman's Do loops, 21 slips x 16
+//    loads = 336 rows, so a pac89-fx fit must recover the set to round-off.
+//  - Exit codes and message shapes are the CLI's contract (command_line.h):
+//    0 ok, 2 bad input or usage, 1 a fit that did not converge; errors are
+//    one line "tirefit: ..." on stderr.
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using ::testing::EndsWith;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
+using Json = nlohmann::json;
+
+const std::string kBundled = std::string(TIREFIT_DATASETS_DIR) + "/beckman-ferrari-fx.csv";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+void WriteFile(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  out << contents;
+}
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0;
+}
+
+std::vector<std::string> ListDir(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  return names;
+}
+
+std::string ShellQuote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) {
+    if (c == '\'') {
+      quoted += "'\\''";
+    } else {
+      quoted += c;
+    }
+  }
+  return quoted + "'";
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = ::testing::TempDir() + "cli_test.XXXXXX";
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    ASSERT_NE(mkdtemp(buffer.data()), nullptr);
+    dir_ = buffer.data();
+  }
+
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+
+  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
+
+  // Runs the binary with `args`; stdout and stderr go to files in dir_.
+  Result Run(const std::vector<std::string>& args) const {
+    std::string command = ShellQuote(TIREFIT_CLI);
+    for (const std::string& arg : args) command += " " + ShellQuote(arg);
+    const std::string out = Path(".stdout");
+    const std::string err = Path(".stderr");
+    command += " >" + ShellQuote(out) + " 2>" + ShellQuote(err) + " </dev/null";
+    const int status = std::system(command.c_str());
+    Result result;
+    if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    result.out = ReadFile(out);
+    result.err = ReadFile(err);
+    std::remove(out.c_str());
+    std::remove(err.c_str());
+    return result;
+  }
+
+  // Runs and parses the JSON written to --json.
+  Json RunJson(std::vector<std::string> args, int expected_exit = 0) const {
+    const std::string json_path = Path("report.json");
+    args.push_back("--json=" + json_path);
+    const Result result = Run(args);
+    EXPECT_EQ(result.exit_code, expected_exit) << result.err;
+    EXPECT_TRUE(Exists(json_path)) << result.err;
+    const Json json = Json::parse(ReadFile(json_path), nullptr, /*allow_exceptions=*/false);
+    EXPECT_FALSE(json.is_discarded());
+    return json;
+  }
+
+  std::string dir_;
+};
+
+// A message is one line: text, then exactly one newline at the end.
+void ExpectOneLine(const std::string& err) {
+  ASSERT_FALSE(err.empty());
+  EXPECT_EQ(err.back(), '\n') << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
+}
+
+double RelativeError(double value, double expected) {
+  return std::abs(value - expected) / std::abs(expected);
+}
+
+// ------------------------------------------------------------------ compare
+
+TEST_F(CliTest, CompareWithNoFlagsPrintsBeckmansTable) {
+  const Result result = Run({"compare"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  // Header: model, data and row count (21 slips x 16 loads).
+  EXPECT_THAT(result.out, StartsWith("magic-trick on "));
+  EXPECT_THAT(result.out, HasSubstr("beckman-ferrari-fx.csv (336 rows)"));
+  EXPECT_THAT(result.out, HasSubstr("grid (archaeological)"));
+  EXPECT_THAT(result.out, HasSubstr("Ceres (from the grid's best cell)"));
+  // Beckman's best cell and chi-square as printed in his article.
+  EXPECT_THAT(result.out, HasSubstr("9.625"));
+  EXPECT_THAT(result.out, HasSubstr("2.375"));
+  EXPECT_THAT(result.out, HasSubstr("2.89942e+07"));
+  EXPECT_THAT(result.out, HasSubstr("yes (CONVERGENCE)"));
+  EXPECT_THAT(result.out, HasSubstr("Ceres lowers chi-square by"));
+}
+
+TEST_F(CliTest, CompareJsonHasTheDocumentedKeys) {
+  const Json json = RunJson({"compare"});
+  EXPECT_EQ(json["model"], "magic-trick");
+  EXPECT_THAT(json["data"]["path"].get<std::string>(), EndsWith("beckman-ferrari-fx.csv"));
+  EXPECT_EQ(json["data"]["rows"], 336);
+
+  const Json& grid = json["grid"];
+  // Grid values are exact binary fractions: Beckman's (9.625, 31.0, 2.375).
+  EXPECT_EQ(grid["params"]["A"].get<double>(), 9.625);
+  EXPECT_EQ(grid["params"]["B"].get<double>(), 31.0);
+  EXPECT_EQ(grid["params"]["P"].get<double>(), 2.375);
+  const double grid_chi2 = grid["chi2"].get<double>();
+  // Beckman prints 2.89942e7; the full value is 28994173.68 (this code's
+  // regression value, which agrees with the printed 6 digits).
+  char six_digits[32];
+  std::snprintf(six_digits, sizeof(six_digits), "%.6g", grid_chi2);
+  EXPECT_STREQ(six_digits, "2.89942e+07");
+  EXPECT_NEAR(grid_chi2, 28994173.68, 0.01);
+  EXPECT_EQ(grid["cells"], 81);
+  ASSERT_TRUE(grid["seconds"].is_number());
+  EXPECT_GE(grid["seconds"].get<double>(), 0.0);
+
+  const Json& fit = json["fit"];
+  for (const char* name : {"A", "B", "P"}) {
+    ASSERT_TRUE(fit["params"][name].is_number()) << name;
+  }
+  const double fit_chi2 = fit["chi2"].get<double>();
+  EXPECT_LT(fit_chi2, grid_chi2);
+  EXPECT_GT(fit_chi2, 0.0);
+  // rms = sqrt(chi2 / rows) by definition.
+  EXPECT_NEAR(fit["rms"].get<double>(), std::sqrt(fit_chi2 / 336.0), 1e-9 * fit_chi2);
+  ASSERT_TRUE(fit["iterations"].is_number_integer());
+  EXPECT_GT(fit["iterations"].get<int>(), 0);
+  EXPECT_EQ(fit["converged"], true);
+  EXPECT_EQ(fit["termination"], "CONVERGENCE");
+  ASSERT_TRUE(fit["seconds"].is_number());
+  EXPECT_GE(fit["seconds"].get<double>(), 0.0);
+  // The fit starts from the grid's best cell and stays close to it.
+  EXPECT_LT(RelativeError(fit["params"]["A"].get<double>(), 9.625), 0.05);
+  EXPECT_LT(RelativeError(fit["params"]["B"].get<double>(), 31.0), 0.05);
+  EXPECT_LT(RelativeError(fit["params"]["P"].get<double>(), 2.375), 0.05);
+  // Only the report is left in the directory: no temporary files.
+  EXPECT_EQ(ListDir(dir_), (std::vector<std::string>{"report.json"}));
+}
+
+TEST_F(CliTest, GridJsonHasGridFieldsAtTopLevel) {
+  const Json json = RunJson({"grid"});
+  EXPECT_EQ(json["model"], "magic-trick");
+  EXPECT_EQ(json["data"]["rows"], 336);
+  EXPECT_FALSE(json.contains("grid"));
+  EXPECT_FALSE(json.contains("fit"));
+  EXPECT_EQ(json["params"]["A"].get<double>(), 9.625);
+  EXPECT_EQ(json["params"]["B"].get<double>(), 31.0);
+  EXPECT_EQ(json["params"]["P"].get<double>(), 2.375);
+  EXPECT_NEAR(json["chi2"].get<double>(), 28994173.68, 0.01);
+  EXPECT_EQ(json["cells"], 81);
+  EXPECT_TRUE(json["seconds"].is_number());
+  EXPECT_FALSE(json.contains("converged"));
+}
+
+TEST_F(CliTest, FitJsonHasFitFieldsAtTopLevel) {
+  const Json json = RunJson({"fit"});
+  EXPECT_EQ(json["model"], "magic-trick");
+  EXPECT_EQ(json["data"]["rows"], 336);
+  EXPECT_FALSE(json.contains("grid"));
+  EXPECT_FALSE(json.contains("fit"));
+  EXPECT_FALSE(json.contains("cells"));
+  EXPECT_EQ(json["converged"], true);
+  EXPECT_EQ(json["termination"], "CONVERGENCE");
+  EXPECT_TRUE(json["iterations"].is_number_integer());
+  EXPECT_TRUE(json["params"]["A"].is_number());
+  // From the model's start (10, 30, 2.5) the fit must beat Beckman's grid.
+  EXPECT_LT(json["chi2"].get<double>(), 28994173.68);
+}
+
+TEST_F(CliTest, FormatJsonOnStdout) {
+  const Result result = Run({"compare", "--format=json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const Json json = Json::parse(result.out, nullptr, false);
+  ASSERT_FALSE(json.is_discarded()) << result.out;
+  EXPECT_EQ(json["grid"]["cells"], 81);
+  EXPECT_EQ(json["grid"]["params"]["A"].get<double>(), 9.625);
+  EXPECT_EQ(json["fit"]["converged"], true);
+}
+
+TEST_F(CliTest, FormatCsvOnStdout) {
+  const Result compare = Run({"compare", "--format=csv"});
+  ASSERT_EQ(compare.exit_code, 0) << compare.err;
+  EXPECT_THAT(compare.out, StartsWith("quantity,grid,fit\n\"A\",9.625,"));
+  EXPECT_THAT(compare.out, HasSubstr("\n\"B\",31,"));
+  EXPECT_THAT(compare.out, HasSubstr("\n\"P\",2.375,"));
+  EXPECT_THAT(compare.out, HasSubstr("\"chi-square [N^2]\",2.89942e+07,"));
+
+  const Result grid = Run({"grid", "--format=csv"});
+  ASSERT_EQ(grid.exit_code, 0) << grid.err;
+  EXPECT_THAT(grid.out, StartsWith("quantity,grid\n\"A\",9.625\n"));
+
+  const Result fit = Run({"fit", "--format=csv"});
+  ASSERT_EQ(fit.exit_code, 0) << fit.err;
+  EXPECT_THAT(fit.out, StartsWith("quantity,fit\n\"A\","));
+  EXPECT_THAT(fit.out, HasSubstr("yes (CONVERGENCE)"));
+}
+
+// --------------------------------------------------------------------- help
+
+TEST_F(CliTest, EverySubcommandHelpListsItsFlags) {
+  // The flag lists of main.cc's command table.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"compare", {"data", "model", "columns", "grid", "start", "fix", "bounds", "linear_solver",
+                   "max_iterations", "threads", "progress", "json", "format"}},
+      {"grid", {"data", "model", "columns", "grid", "start", "threads", "progress", "json",
+                "format"}},
+      {"fit", {"data", "model", "columns", "start", "fix", "bounds", "linear_solver",
+               "max_iterations", "threads", "json", "format"}},
+      {"synth", {"model", "params", "ranges", "columns", "noise", "seed", "out"}},
+  };
+  for (const auto& [name, flags] : commands) {
+    SCOPED_TRACE(name);
+    const Result result = Run({name, "--help"});
+    EXPECT_EQ(result.exit_code, 0);
+    EXPECT_THAT(result.out, StartsWith("usage: tirefit " + name));
+    for (const std::string& flag : flags) {
+      EXPECT_THAT(result.out, HasSubstr("  --" + flag + " (")) << flag;
+    }
+  }
+  // A flag of another subcommand is not listed.
+  EXPECT_THAT(Run({"grid", "--help"}).out, Not(HasSubstr("--fix")));
+  EXPECT_THAT(Run({"synth", "--help"}).out, Not(HasSubstr("--data")));
+}
+
+TEST_F(CliTest, TopLevelHelpAndNoArguments) {
+  const Result help = Run({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.out, StartsWith("usage: tirefit COMMAND"));
+  for (const char* name : {"compare", "grid", "fit", "synth"}) {
+    EXPECT_THAT(help.out, HasSubstr(std::string("\n  ") + name + " "));
+  }
+  const Result none = Run({});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_THAT(none.err, StartsWith("usage: tirefit COMMAND"));
+  EXPECT_TRUE(none.out.empty());
+}
+
+TEST_F(CliTest, UnknownCommandExits2) {
+  const Result result = Run({"frobnicate", "--data=x.csv"});
+  EXPECT_EQ(result.exit_code, 2);
+  // The first line names the command (the usage follows it).
+  EXPECT_THAT(result.err, StartsWith("tirefit: unknown command 'frobnicate'\n"));
+  EXPECT_TRUE(result.out.empty());
+}
+
+// ------------------------------------------------------------- usage errors
+
+struct UsageError {
+  const char* name;
+  std::vector<std::string> args;
+  const char* names;  // what the message must mention (usually the flag)
+};
+
+class CliUsageTest : public CliTest, public ::testing::WithParamInterface<UsageError> {};
+
+TEST_P(CliUsageTest, ExitsTwoWithOneLineNamingTheFlag) {
+  std::vector<std::string> args = GetParam().args;
+  const std::string json_path = Path("out.json");
+  if (args[0] != "synth") args.push_back("--json=" + json_path);
+  const Result result = Run(args);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_THAT(result.err, StartsWith("tirefit: "));
+  EXPECT_THAT(result.err, HasSubstr(GetParam().names));
+  ExpectOneLine(result.err);
+  EXPECT_TRUE(result.out.empty()) << result.out;
+  EXPECT_TRUE(ListDir(dir_).empty());  // no report, no temp file
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, CliUsageTest,
+    ::testing::Values(
+        UsageError{"UnknownFlag", {"fit", "--frobnicate=1"}, "unknown flag --frobnicate"},
+        UsageError{"FlagOfOtherSubcommand", {"grid", "--fix=A"}, "unknown flag --fix"},
+        UsageError{"SynthFlagInFit", {"fit", "--seed=3"}, "unknown flag --seed"},
+        UsageError{"BadIntValue", {"compare", "--threads=abc"}, "'abc' for --threads"},
+        UsageError{"BadBoolValue", {"fit", "--bounds=maybe"}, "--bounds"},
+        UsageError{"MissingValue", {"fit", "--threads"}, "--threads needs a value"},
+        UsageError{"PositionalArgument", {"fit", "data.csv"}, "unexpected argument 'data.csv'"},
+        UsageError{"UnknownModel", {"fit", "--model=nope"}, "--model: unknown model 'nope'"},
+        UsageError{"GridHiBelowLo", {"grid", "--grid=A=2:1:0.1"}, "--grid A: "},
+        UsageError{"GridUnknownParameter", {"grid", "--grid=Q=1:2:1"}, "--grid: "},
+        UsageError{"GridNotARange", {"compare", "--grid=A=1:2"}, "--grid A: "},
+        UsageError{"GridRequiredForPac89", {"grid", "--model=pac89-fx"}, "--grid: required"},
+        UsageError{"ColumnsMalformed", {"fit", "--columns=x"}, "--columns: 'x'"},
+        UsageError{"ColumnsUnknownVariable", {"compare", "--columns=q:fz"}, "--columns: "},
+        UsageError{"ColumnsMappedTwice", {"fit", "--columns=x:a,x:b"}, "--columns: "},
+        UsageError{"ColumnMissingFromData", {"fit", "--columns=x:kappa"}, "no column 'kappa'"},
+        UsageError{"BadFormat", {"fit", "--format=xml"}, "--format: 'xml'"},
+        UsageError{"BadStartValue", {"fit", "--start=A=abc"}, "--start A: "},
+        UsageError{"StartOutsideBounds", {"fit", "--start=P=0.5"}, "start P = 0.5"},
+        UsageError{"UnknownFix", {"fit", "--fix=Z"}, "--fix: "},
+        UsageError{"FixEverything", {"fit", "--fix=A,B,P"}, "every parameter is fixed"},
+        UsageError{"BadLinearSolver", {"fit", "--linear_solver=lu"}, "--linear_solver: 'lu'"},
+        UsageError{"ZeroIterations", {"fit", "--max_iterations=0"}, "--max_iterations"},
+        UsageError{"NegativeThreads", {"grid", "--threads=-1"}, "--threads"},
+        UsageError{"SynthWithoutOut", {"synth"}, "--out: required"},
+        UsageError{"SynthBadParams", {"synth", "--out=-", "--params=Z=1"}, "--params: "},
+        UsageError{"SynthBadRanges", {"synth", "--out=-", "--ranges=q=1"}, "--ranges: "},
+        UsageError{"SynthBadRange", {"synth", "--out=-", "--ranges=x=1:0:1"}, "--ranges x: "},
+        UsageError{"SynthNegativeNoise", {"synth", "--out=-", "--noise=-1"}, "--noise"}),
+    [](const ::testing::TestParamInfo<UsageError>& info) { return std::string(info.param.name); });
+
+// ---------------------------------------------------------------- bad data
+
+struct BadData {
+  const char* name;
+  const char* contents;  // nullptr: no file; "<dir>": a directory
+  const char* location;  // after the path: ":3:5: " etc.
+  const char* detail;
+  const char* command;
+};
+
+class CliBadDataTest : public CliTest, public ::testing::WithParamInterface<BadData> {};
+
+TEST_P(CliBadDataTest, ExitsTwoNamingFileAndLineAndWritesNoReport) {
+  const BadData& bad = GetParam();
+  const std::string data = Path("rig.csv");
+  if (bad.contents != nullptr) {
+    if (std::string(bad.contents) == "<dir>") {
+      ASSERT_EQ(mkdir(data.c_str(), 0755), 0);
+    } else {
+      WriteFile(data, bad.contents);
+    }
+  }
+  const std::string out_dir = Path("out");
+  ASSERT_EQ(mkdir(out_dir.c_str(), 0755), 0);
+  const std::string json_path = out_dir + "/report.json";
+  const Result result = Run({bad.command, "--data=" + data, "--json=" + json_path});
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_THAT(result.err, StartsWith("tirefit: " + std::string(bad.location[0] == 0 ? "" : data) +
+                                     bad.location));
+  EXPECT_THAT(result.err, HasSubstr(bad.detail));
+  ExpectOneLine(result.err);
+  EXPECT_TRUE(result.out.empty()) << result.out;
+  EXPECT_FALSE(Exists(json_path));
+  EXPECT_TRUE(ListDir(out_dir).empty());
+}
+
+// Lines and columns by hand: line 1 is the header; "0.2,1000," is 9 bytes.
+INSTANTIATE_TEST_SUITE_P(
+    All, CliBadDataTest,
+    ::testing::Values(
+        BadData{"MissingFile", nullptr, ": ", "cannot open", "compare"},
+        BadData{"Directory", "<dir>", ": ", "directory", "fit"},
+        BadData{"EmptyFile", "", ":1:1: ", "empty", "compare"},
+        BadData{"NonNumericCell", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,abc,6\n", ":3:5: ",
+                "column 'fz'", "compare"},
+        BadData{"NaNCell", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,1000,NaN\n", ":3:10: ",
+                "not a plain decimal number", "fit"},
+        BadData{"RaggedRow", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,1000\n0.3,1000,7\n", ":3:9: ",
+                "expected 3 cells", "grid"},
+        BadData{"HeaderOnly", "slip_ratio,fz,fx\n", ":2:1: ", "no data rows", "compare"},
+        BadData{"LoadOutsideRange", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,-5,6\n0.3,1000,7\n",
+                ":3: ", "fz = -5 is outside 0..1e+06 N", "compare"},
+        BadData{"LoadTooLarge", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,1000,6\n0.3,2e6,7\n",
+                ":4: ", "column 'fz'", "fit"},
+        BadData{"AllRowsSameSlip", "slip_ratio,fz,fx\n0.1,1000,5\n0.1,2000,6\n0.1,3000,7\n",
+                ": ", "every row has the same x", "compare"},
+        // 2 rows cannot determine magic-trick's 3 parameters (fit.h); the
+        // message is about the fit, not a line, so it names no file.
+        BadData{"FewerRowsThanParameters", "slip_ratio,fz,fx\n0.1,1000,5\n0.2,1000,6\n", "",
+                "2 rows cannot determine 3 free parameters", "fit"}),
+    [](const ::testing::TestParamInfo<BadData>& info) { return std::string(info.param.name); });
+
+// -------------------------------------------------------------------- synth
+
+TEST_F(CliTest, SynthReproducesTheBundledFileByteForByte) {
+  const std::string out = Path("ferrari.csv");
+  const Result result = Run({"synth", "--out=" + out});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "tirefit: wrote 336 rows to " + out + "\n");
+  const std::string bundled = ReadFile(kBundled);
+  ASSERT_FALSE(bundled.empty());
+  EXPECT_TRUE(ReadFile(out) == bundled) << "synth output differs from " << kBundled;
+  // No temporary file beside it.
+  EXPECT_EQ(ListDir(dir_), (std::vector<std::string>{"ferrari.csv"}));
+  // '-' writes the same bytes to stdout.
+  const Result to_stdout = Run({"synth", "--out=-"});
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  EXPECT_TRUE(to_stdout.out == bundled);
+}
+
+// The lines of a CSV text with the last cell of each removed.
+std::vector<std::string> InputPart(const std::string& csv) {
+  std::vector<std::string> lines;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line.substr(0, line.rfind(',')));
+  return lines;
+}
+
+TEST_F(CliTest, SynthNoiseIsDeterministicInTheSeed) {
+  const auto synth = [&](const std::string& seed) {
+    const Result result = Run({"synth", "--out=-", "--noise=20", "--seed=" + seed});
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return result.out;
+  };
+  const std::string a = synth("7");
+  const std::string b = synth("7");
+  const std::string c = synth("8");
+  const std::string bundled = ReadFile(kBundled);
+  EXPECT_TRUE(a == b) << "same seed, different bytes";
+  EXPECT_FALSE(a == c) << "different seeds, same bytes";
+  EXPECT_FALSE(a == bundled) << "noise changed nothing";
+  // Noise touches only the output column: header, slips and loads stay.
+  EXPECT_EQ(InputPart(a), InputPart(bundled));
+  EXPECT_EQ(InputPart(c), InputPart(bundled));
+}
+
+TEST_F(CliTest, FitOnNoisySynthDataRecoversFerrariSet) {
+  // Ferrari data plus Gaussian noise of sigma 20 N (seed 42): the fit must
+  // land near Genta's set, and its RMS error near the noise it was given.
+  const std::string data = Path("noisy.csv");
+  const Result synth = Run({"synth", "--out=" + data, "--noise=20", "--seed=42"});
+  ASSERT_EQ(synth.exit_code, 0) << synth.err;
+  const Json json = RunJson({"fit", "--data=" + data, "--model=pac89-fx",
+                             "--fix=b1,b3,b5,b6,b7,b9,b10",
+                             "--start=b0=1.5,b2=1600,b4=200,b8=-8"});
+  ASSERT_EQ(json["converged"], true);
+  const Json& p = json["params"];
+  EXPECT_LT(RelativeError(p["b0"].get<double>(), 1.65), 0.01);
+  EXPECT_LT(RelativeError(p["b2"].get<double>(), 1688.0), 0.005);
+  EXPECT_LT(RelativeError(p["b4"].get<double>(), 229.0), 0.02);
+  EXPECT_LT(RelativeError(p["b8"].get<double>(), -10.0), 0.05);
+  // Fixed coefficients stay at their start (Genta's 0).
+  EXPECT_EQ(p["b1"].get<double>(), 0.0);
+  EXPECT_EQ(p["b10"].get<double>(), 0.0);
+  // 336 residuals, 4 free parameters: rms ~ 20 * sqrt(332/336) ~ 19.9 N.
+  EXPECT_GT(json["rms"].get<double>(), 17.0);
+  EXPECT_LT(json["rms"].get<double>(), 23.0);
+}
+
+// ---------------------------------------------------------------------- fit
+
+TEST_F(CliTest, Pac89FitRecoversFerrariSetOnBundledData) {
+  // The bundled data are the Ferrari Pac89 curve itself, so from a start off
+  // by 5-20 % the fit must return Genta's b0 = 1.65, b2 = 1688, b4 = 229,
+  // b8 = -10 to round-off.
+  const Json json = RunJson({"fit", "--model=pac89-fx", "--fix=b1,b3,b5,b6,b7,b9,b10",
+                             "--start=b0=1.5,b2=1600,b4=200,b8=-8"});
+  EXPECT_EQ(json["model"], "pac89-fx");
+  EXPECT_EQ(json["converged"], true);
+  EXPECT_EQ(json["free_parameters"], 4);
+  const Json& p = json["params"];
+  EXPECT_LT(RelativeError(p["b0"].get<double>(), 1.65), 1e-6);
+  EXPECT_LT(RelativeError(p["b2"].get<double>(), 1688.0), 1e-6);
+  EXPECT_LT(RelativeError(p["b4"].get<double>(), 229.0), 1e-6);
+  EXPECT_LT(RelativeError(p["b8"].get<double>(), -10.0), 1e-6);
+  for (const char* fixed : {"b1", "b3", "b5", "b6", "b7", "b9", "b10"}) {
+    EXPECT_EQ(p[fixed].get<double>(), 0.0) << fixed;
+  }
+  // A perfect fit: chi-square far below one newton squared.
+  EXPECT_LT(json["chi2"].get<double>(), 1e-6);
+}
+
+TEST_F(CliTest, FitThatDoesNotConvergeExitsOne) {
+  // One Levenberg-Marquardt iteration from (10, 30, 2.5) cannot meet the
+  // 1e-15 tolerances of fit.h.
+  const Json json = RunJson({"fit", "--max_iterations=1"}, /*expected_exit=*/1);
+  EXPECT_EQ(json["converged"], false);
+  EXPECT_EQ(json["termination"], "NO_CONVERGENCE");
+  const Result result = Run({"fit", "--max_iterations=1"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.err, StartsWith("tirefit: the fit did not converge: NO_CONVERGENCE"));
+  ExpectOneLine(result.err);
+  // The report is still printed.
+  EXPECT_THAT(result.out, HasSubstr("no (NO_CONVERGENCE)"));
+}
+
+TEST_F(CliTest, RemappedColumnsReadTheSameData) {
+  // The bundled file with renamed columns, read through --columns, gives the
+  // same fit as the original.
+  std::string csv = ReadFile(kBundled);
+  ASSERT_THAT(csv, StartsWith("slip_ratio,fz,fx\n"));
+  csv.replace(0, std::string("slip_ratio,fz,fx").size(), "kappa,load,force");
+  const std::string data = Path("renamed.csv");
+  WriteFile(data, csv);
+  const Result renamed = Run({"grid", "--format=csv", "--data=" + data,
+                              "--columns=x:kappa,fz:load,y:force"});
+  const Result original = Run({"grid", "--format=csv"});
+  ASSERT_EQ(renamed.exit_code, 0) << renamed.err;
+  ASSERT_EQ(original.exit_code, 0) << original.err;
+  // All but the wall-time line agree.
+  EXPECT_EQ(renamed.out.substr(0, renamed.out.find("\"wall time")),
+            original.out.substr(0, original.out.find("\"wall time")));
+}
+
+}  // namespace

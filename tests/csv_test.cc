@@ -1,0 +1,407 @@
+// Tests of the strict CSV reader and the shortest-form writer (tirefit/csv.h).
+//
+// Expected values are hand-derived from the input texts: a line is counted
+// from 1 at the top of the file (a CRLF is one line end), a column is the
+// 1-based byte offset in its line, counted after a UTF-8 byte-order mark. The
+// contract under test is the one in csv.h: bad input gives kInvalidInput with
+// "path:line:column: what is wrong", unreadable files give kIoError.
+
+#include "tirefit/csv.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tirefit/dataset.h"
+#include "tirefit/status.h"
+
+namespace tirefit {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+uint64_t Bits(double value) {
+  uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof(bits));
+  return bits;
+}
+
+Dataset ParseOk(const std::string& text) {
+  Dataset dataset;
+  const Status status = ParseCsv(text, "t.csv", &dataset);
+  EXPECT_TRUE(status.ok()) << status.message();
+  return dataset;
+}
+
+// A per-test directory under the GoogleTest temp dir.
+std::string MakeTempDir() {
+  std::string pattern = ::testing::TempDir() + "csv_test.XXXXXX";
+  std::vector<char> buffer(pattern.begin(), pattern.end());
+  buffer.push_back('\0');
+  const char* made = mkdtemp(buffer.data());
+  EXPECT_NE(made, nullptr);
+  return made == nullptr ? ::testing::TempDir() : std::string(made);
+}
+
+// ---------------------------------------------------------------- good input
+
+TEST(ParseCsvTest, ReadsLfFile) {
+  const Dataset d = ParseOk("slip_ratio,fz,fx\n-0.2,1,-1.5\n0.02,501,250.25\n");
+  ASSERT_EQ(d.num_columns(), 3);
+  ASSERT_EQ(d.num_rows(), 2);
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"slip_ratio", "fz", "fx"}));
+  EXPECT_EQ(d.column(0), (std::vector<double>{-0.2, 0.02}));
+  EXPECT_EQ(d.column(1), (std::vector<double>{1.0, 501.0}));
+  EXPECT_EQ(d.column(2), (std::vector<double>{-1.5, 250.25}));
+  EXPECT_EQ(d.FindColumn("fx"), 2);
+  EXPECT_EQ(d.FindColumn("nope"), -1);
+  // Row r came from line r + 2 (line 1 is the header).
+  EXPECT_EQ(d.source(), "t.csv");
+  EXPECT_EQ(d.RowLocation(0), "t.csv:2");
+  EXPECT_EQ(d.RowLocation(1), "t.csv:3");
+}
+
+TEST(ParseCsvTest, ReadsCrlfFileLikeLf) {
+  const Dataset lf = ParseOk("a,b\n1,2\n3,4\n");
+  const Dataset crlf = ParseOk("a,b\r\n1,2\r\n3,4\r\n");
+  EXPECT_EQ(crlf.column_names(), lf.column_names());
+  EXPECT_EQ(crlf.column(0), lf.column(0));
+  EXPECT_EQ(crlf.column(1), lf.column(1));
+  EXPECT_EQ(crlf.num_rows(), 2);
+}
+
+TEST(ParseCsvTest, SkipsUtf8ByteOrderMark) {
+  const Dataset d = ParseOk("\xEF\xBB\xBFslip_ratio,fx\n0.1,2\n");
+  // The BOM must not become part of the first column's name.
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"slip_ratio", "fx"}));
+  EXPECT_EQ(d.FindColumn("slip_ratio"), 0);
+}
+
+TEST(ParseCsvTest, AcceptsQuotedHeaderNamesAndCells) {
+  const Dataset d = ParseOk("\"slip ratio\",\"f\"\"z\",fx\n\"0.5\",\"1e3\",-2\n");
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"slip ratio", "f\"z", "fx"}));
+  EXPECT_EQ(d.column(0)[0], 0.5);
+  EXPECT_EQ(d.column(1)[0], 1000.0);
+  EXPECT_EQ(d.column(2)[0], -2.0);
+}
+
+TEST(ParseCsvTest, TrimsSpacesAndTabsAroundCells) {
+  const Dataset d = ParseOk(" a ,\tb\t, \"c\" \n 1 ,\t2\t, \"3\" \n");
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(d.column(0)[0], 1.0);
+  EXPECT_EQ(d.column(1)[0], 2.0);
+  EXPECT_EQ(d.column(2)[0], 3.0);
+}
+
+TEST(ParseCsvTest, IgnoresTrailingBlankLines) {
+  EXPECT_EQ(ParseOk("a\n1\n\n\n").num_rows(), 1);
+  EXPECT_EQ(ParseOk("a\n1\n  \n\t\n").num_rows(), 1);
+  EXPECT_EQ(ParseOk("a\r\n1\r\n\r\n\r\n").num_rows(), 1);
+}
+
+TEST(ParseCsvTest, AcceptsLastLineWithoutNewline) {
+  const Dataset d = ParseOk("a,b\n1,2\n3,4");
+  ASSERT_EQ(d.num_rows(), 2);
+  EXPECT_EQ(d.column(1)[1], 4.0);
+}
+
+TEST(ParseCsvTest, ParsesPlainDecimalAndExponentForms) {
+  // Each text is in the grammar [+-]?(digits[.digits]|.digits)([eE][+-]?digits)?
+  // and its value is the nearest double to the decimal, as a C++ literal gives.
+  const Dataset d =
+      ParseOk("v\n1e3\n1E-3\n-2.5e+2\n.5\n+3\n+.5e1\n007\n-0\n6.02214076e23\n1.7976931348623157e308\n");
+  EXPECT_EQ(d.column(0), (std::vector<double>{1e3, 1e-3, -2.5e2, 0.5, 3.0, 5.0, 7.0, -0.0,
+                                              6.02214076e23, 1.7976931348623157e308}));
+  EXPECT_TRUE(std::signbit(d.column(0)[7]));  // "-0" is negative zero
+}
+
+TEST(ParseCsvTest, AcceptsSubnormals) {
+  // 5e-324 is the smallest subnormal double; 2.2250738585072011e-308 is just
+  // below DBL_MIN. Both are representable, so must be accepted.
+  const Dataset d = ParseOk("v\n5e-324\n2.2250738585072011e-308\n");
+  EXPECT_EQ(d.column(0)[0], std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(d.column(0)[1], 2.2250738585072011e-308);
+}
+
+TEST(ParseCsvTest, ColumnNamedLikeANumberIsNotARepeatedHeader) {
+  // Only the whole header line is all-numeric-forbidden; a single column may
+  // be called "1", and a data row starting with 1 is still data.
+  const Dataset d = ParseOk("1,x\n1,5\n2,6\n");
+  ASSERT_EQ(d.num_rows(), 2);
+  EXPECT_EQ(d.column(0), (std::vector<double>{1.0, 2.0}));
+}
+
+TEST(ReadCsvTest, ReadsBundledBeckmanFile) {
+  // datasets/beckman-ferrari-fx.csv: Beckman's Do loops over 21 slips
+  // (-0.2:0.2:0.02) and 16 loads (1:8000:500) = 336 rows; its first data line
+  // is "-0.2,1,-1.161670983525012".
+  const std::string path = std::string(TIREFIT_DATASETS_DIR) + "/beckman-ferrari-fx.csv";
+  Dataset d;
+  const Status status = ReadCsv(path, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"slip_ratio", "fz", "fx"}));
+  EXPECT_EQ(d.num_rows(), 336);
+  EXPECT_EQ(d.column(0)[0], -0.2);
+  EXPECT_EQ(d.column(1)[0], 1.0);
+  EXPECT_EQ(d.column(2)[0], -1.161670983525012);
+  EXPECT_EQ(d.source(), path);
+  EXPECT_EQ(d.RowLocation(335), path + ":337");
+}
+
+// ----------------------------------------------------------------- round trip
+
+TEST(FormatCsvTest, WritesShortestForms) {
+  Dataset d("mem");
+  d.AddColumn("v", {0.1, 1e-300, -0.0, 5e-324, 1.0, 1e21});
+  d.AddColumn("w", {1.0 / 3.0, 2.0, 3.0, 4.0, 5.5, -7.0});
+  // std::to_chars shortest round-trip forms, derived by hand: 1/3 needs all
+  // 16 digits, 1e21 is written in exponent form.
+  EXPECT_EQ(FormatCsv(d),
+            "v,w\n"
+            "0.1,0.3333333333333333\n"
+            "1e-300,2\n"
+            "-0,3\n"
+            "5e-324,4\n"
+            "1,5.5\n"
+            "1e+21,-7\n");
+}
+
+TEST(FormatCsvTest, RoundTripIsBitExact) {
+  const std::vector<double> special = {0.1,
+                                       1e-300,
+                                       -0.0,
+                                       0.0,
+                                       5e-324,
+                                       -5e-324,
+                                       std::numeric_limits<double>::max(),
+                                       std::numeric_limits<double>::lowest(),
+                                       std::numeric_limits<double>::min(),
+                                       2.2250738585072009e-308,  // largest subnormal
+                                       1.0 / 3.0,
+                                       3.141592653589793,
+                                       9007199254740993.0,
+                                       123456789012345680.0};
+  std::vector<double> values = special;
+  // Plus random finite bit patterns over the whole range of exponents.
+  std::mt19937_64 random(20240601);
+  while (values.size() < 2000) {
+    uint64_t bits = random();
+    double value = 0.0;
+    std::memcpy(&value, &bits, sizeof(value));
+    if (std::isfinite(value)) values.push_back(value);
+  }
+  Dataset original("mem");
+  original.AddColumn("x", values);
+  std::vector<double> reversed(values.rbegin(), values.rend());
+  original.AddColumn("y", reversed);
+
+  Dataset back;
+  const Status status = ParseCsv(FormatCsv(original), "round-trip", &back);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(back.column_names(), original.column_names());
+  ASSERT_EQ(back.num_rows(), original.num_rows());
+  for (int j = 0; j < 2; ++j) {
+    for (size_t r = 0; r < values.size(); ++r) {
+      ASSERT_EQ(Bits(back.column(j)[r]), Bits(original.column(j)[r]))
+          << "column " << j << " row " << r << " value " << original.column(j)[r];
+    }
+  }
+}
+
+// ------------------------------------------------------------------ bad input
+
+struct BadCsv {
+  const char* name;
+  std::string text;
+  const char* prefix;  // exact start of the message: "t.csv:line:column: "
+  const char* detail;  // a fragment of the explanation
+};
+
+class BadCsvTest : public ::testing::TestWithParam<BadCsv> {};
+
+TEST_P(BadCsvTest, IsRejectedWithLineAndColumn) {
+  const BadCsv& bad = GetParam();
+  Dataset dataset;
+  const Status status = ParseCsv(bad.text, "t.csv", &dataset);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput) << status.message();
+  EXPECT_THAT(status.message(), StartsWith(bad.prefix));
+  EXPECT_THAT(status.message(), HasSubstr(bad.detail));
+  // One line: the CLI prints it after "tirefit: ".
+  EXPECT_EQ(status.message().find('\n'), std::string::npos) << status.message();
+  EXPECT_EQ(dataset.num_columns(), 0);
+}
+
+// Every bad cell below sits in line 3, column 6 ("0.25," is 5 bytes).
+BadCsv BadCell(const char* name, const std::string& cell, const char* detail) {
+  return {name, "x,y\n0.5,1\n0.25," + cell + "\n", "t.csv:3:6: ", detail};
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Structure, BadCsvTest,
+    ::testing::Values(
+        BadCsv{"EmptyFile", "", "t.csv:1:1: ", "empty"},
+        BadCsv{"WhitespaceOnly", " \n\t\n\r\n", "t.csv:1:1: ", "empty"},
+        BadCsv{"HeaderOnly", "slip_ratio,fz,fx\n", "t.csv:2:1: ", "no data rows"},
+        BadCsv{"HeaderOnlyNoNewline", "slip_ratio,fz,fx", "t.csv:2:1: ", "no data rows"},
+        BadCsv{"HeaderOnlyThenBlankLines", "a,b\n\n\n", "t.csv:2:1: ", "no data rows"},
+        BadCsv{"NoHeader", "0.1,1,2\n0.2,1,3\n", "t.csv:1:1: ", "no header"},
+        BadCsv{"EmptyColumnName", "a,,c\n1,2,3\n", "t.csv:1:3: ", "empty column name"},
+        BadCsv{"EmptyLastColumnName", "a,b,\n1,2,3\n", "t.csv:1:5: ", "empty column name"},
+        BadCsv{"DuplicatedColumn", "a,b,a\n1,2,3\n", "t.csv:1:5: ", "duplicated column name 'a'"},
+        BadCsv{"DuplicatedQuotedColumn", "\"a\",\"a\"\n1,2\n", "t.csv:1:5: ", "duplicated"},
+        BadCsv{"DuplicatedAfterBom", "\xEF\xBB\xBF" "ab,ab\n1,2\n", "t.csv:1:4: ", "duplicated"},
+        BadCsv{"RowTooFewCells", "a,b,c\n1,2,3\n4,5\n", "t.csv:3:4: ", "expected 3 cells, found 2"},
+        BadCsv{"RowOneCell", "a,b,c\n1\n", "t.csv:2:2: ", "expected 3 cells, found 1"},
+        BadCsv{"RowTooManyCells", "a,b,c\n1,2,3,4\n", "t.csv:2:7: ", "found more"},
+        BadCsv{"TruncatedLastRow", "a,b,c\n1,2,3\n4,5", "t.csv:3:4: ", "expected 3 cells"},
+        BadCsv{"TruncatedAfterComma", "a,b,c\n1,2,3\n4,5,", "t.csv:3:5: ", "empty cell"},
+        BadCsv{"HeaderRepeated", "a,b\n1,2\n3,4\na,b\n5,6\n", "t.csv:4:1: ", "header repeated"},
+        BadCsv{"BlankLineBetweenRows", "a,b\n1,2\n\n3,4\n", "t.csv:3:1: ", "blank line"},
+        BadCsv{"BlanksLineBetweenRows", "a,b\n1,2\n \t\n3,4\n", "t.csv:3:1: ", "blank line"},
+        BadCsv{"CrlfLinesCounted", "a,b\r\n1,2\r\n3,x\r\n", "t.csv:3:3: ", "column 'b'"},
+        BadCsv{"EmptyCell", "a,b\n1,\n", "t.csv:2:3: ", "column 'b': empty cell"},
+        BadCsv{"EmptyFirstCell", "a,b\n,1\n", "t.csv:2:1: ", "column 'a': empty cell"},
+        BadCsv{"EmptyQuotedCell", "a,b\n1,\"\"\n", "t.csv:2:3: ", "empty cell"},
+        BadCsv{"UnterminatedQuote", "a,b\n1,\"2", "t.csv:2:3: ", "unterminated"},
+        BadCsv{"UnterminatedQuoteInHeader", "a,\"b\n", "t.csv:1:3: ", "line break inside"},
+        BadCsv{"TextAfterClosingQuote", "a,b\n1,\"2\"x\n", "t.csv:2:6: ", "after a closing quote"},
+        BadCsv{"StrayQuoteInUnquotedCell", "a,b\n1,2\"3\n", "t.csv:2:4: ", "stray quote"},
+        BadCsv{"LineBreakInsideQuotes", "a,b\n1,\"2\n3\"\n", "t.csv:2:3: ", "line break inside"},
+        BadCsv{"NulByteInCell", std::string("a,b\n1,2\0" "5\n", 10), "t.csv:2:4: ", "0x00"},
+        BadCsv{"NulByteInHeader", std::string("a\0,b\n1,2\n", 9), "t.csv:1:2: ", "0x00"},
+        BadCsv{"ControlByteInCell", "a,b\n1,\x01\x02\n", "t.csv:2:3: ", "binary data"},
+        BadCsv{"ControlByteInQuotedCell", "a,b\n1,\"2\x1b\"\n", "t.csv:2:5: ", "0x1b"},
+        BadCsv{"DelByte", "a,b\n1,2\x7f\n", "t.csv:2:4: ", "0x7f"},
+        BadCsv{"BinaryFile", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "t.csv:1:1: ",
+               "binary data"}),
+    [](const ::testing::TestParamInfo<BadCsv>& info) { return std::string(info.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(
+    Numbers, BadCsvTest,
+    ::testing::Values(BadCell("NonNumeric", "abc", "column 'y': not a plain decimal number"),
+                      BadCell("NaN", "NaN", "not a plain decimal number"),
+                      BadCell("LowerNan", "nan", "not a plain decimal number"),
+                      BadCell("Inf", "Inf", "not a plain decimal number"),
+                      BadCell("LowerInf", "inf", "not a plain decimal number"),
+                      BadCell("MinusInfinity", "-infinity", "not a plain decimal number"),
+                      BadCell("Overflow", "1e999", "out of the range of a double"),
+                      BadCell("NegativeOverflow", "-1e999", "out of the range of a double"),
+                      BadCell("Hex", "0x10", "not a plain decimal number"),
+                      BadCell("InnerSpace", "1 2", "not a plain decimal number"),
+                      BadCell("TwoDots", "1.2.3", "not a plain decimal number"),
+                      BadCell("ExponentWithoutDigits", "1e", "not a plain decimal number"),
+                      BadCell("ExponentSignOnly", "1e+", "not a plain decimal number"),
+                      BadCell("DotOnly", ".", "not a plain decimal number"),
+                      BadCell("MinusOnly", "-", "not a plain decimal number"),
+                      BadCell("TwoSigns", "+-1", "not a plain decimal number"),
+                      BadCell("Comma decimal", "\"1,5\"", "not a plain decimal number"),
+                      BadCell("QuotedWord", "\"abc\"", "not a plain decimal number"),
+                      BadCell("Unit", "3N", "not a plain decimal number")),
+    [](const ::testing::TestParamInfo<BadCsv>& info) {
+      std::string name = info.param.name;
+      for (char& c : name) {
+        if (c == ' ') c = '_';
+      }
+      return name;
+    });
+
+TEST(ParseCsvTest, ShowsTheOffendingCellInTheMessage) {
+  Dataset d;
+  const Status status = ParseCsv("x,y\n1,0x1F\n", "t.csv", &d);
+  EXPECT_EQ(status.message(), "t.csv:2:3: column 'y': not a plain decimal number: '0x1F'");
+}
+
+TEST(ParseCsvTest, ShowsControlBytesEscaped) {
+  Dataset d;
+  const Status status = ParseCsv(std::string("x,y\n1,2\0\n", 9), "t.csv", &d);
+  EXPECT_EQ(status.message(), "t.csv:2:4: binary data: byte 0x00 is not text");
+}
+
+TEST(ParseCsvTest, UsesSourceNameInMessages) {
+  Dataset d;
+  const Status status = ParseCsv("a\nq\n", "/data/rig 7.csv", &d);
+  EXPECT_THAT(status.message(), StartsWith("/data/rig 7.csv:2:1: "));
+}
+
+// ------------------------------------------------- rejected parse keeps output
+
+TEST(ParseCsvTest, RejectedParseLeavesDatasetUnchanged) {
+  // csv.cc builds the columns locally and assigns *dataset only after the
+  // last row was read, so a failure anywhere must leave the old contents.
+  Dataset d = ParseOk("old,cols\n1,2\n3,4\n");
+  const std::vector<std::string> bad = {
+      "",                          // empty
+      "a,b\n",                     // header only
+      "a,b\n1,2\n3,4\n5,x\n",      // error on the last row, after rows were read
+      "a,b\n1,2\n3\n",             // ragged
+      "c,d\n1,2\n\n3,4\n",         // blank line between rows
+  };
+  for (const std::string& text : bad) {
+    SCOPED_TRACE(text);
+    ASSERT_FALSE(ParseCsv(text, "bad.csv", &d).ok());
+    EXPECT_EQ(d.source(), "t.csv");
+    EXPECT_EQ(d.column_names(), (std::vector<std::string>{"old", "cols"}));
+    ASSERT_EQ(d.num_rows(), 2);
+    EXPECT_EQ(d.column(0), (std::vector<double>{1.0, 3.0}));
+    EXPECT_EQ(d.column(1), (std::vector<double>{2.0, 4.0}));
+  }
+}
+
+// --------------------------------------------------------------------- files
+
+TEST(ReadCsvTest, MissingFileIsIoError) {
+  const std::string path = MakeTempDir() + "/missing.csv";
+  Dataset d = ParseOk("keep\n1\n");
+  const Status status = ReadCsv(path, &d);
+  EXPECT_EQ(status.code(), StatusCode::kIoError);
+  EXPECT_THAT(status.message(), StartsWith(path + ": "));
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"keep"}));
+}
+
+TEST(ReadCsvTest, DirectoryIsIoError) {
+  const std::string dir = MakeTempDir();
+  Dataset d;
+  const Status status = ReadCsv(dir, &d);
+  EXPECT_EQ(status.code(), StatusCode::kIoError);
+  EXPECT_THAT(status.message(), StartsWith(dir + ": "));
+  EXPECT_THAT(status.message(), HasSubstr("directory"));
+}
+
+TEST(ReadCsvTest, BadFileNamesPathLineAndColumn) {
+  const std::string path = MakeTempDir() + "/rig.csv";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "slip_ratio,fz,fx\r\n0.1,1000,500\r\n0.2,1000,NaN\r\n";
+  }
+  Dataset d;
+  const Status status = ReadCsv(path, &d);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  // Line 3, column 10: "0.2,1000," is 9 bytes.
+  EXPECT_THAT(status.message(), StartsWith(path + ":3:10: "));
+}
+
+TEST(ReadCsvTest, EmptyFileIsInvalidInput) {
+  const std::string path = MakeTempDir() + "/empty.csv";
+  { std::ofstream out(path); }
+  Dataset d;
+  const Status status = ReadCsv(path, &d);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith(path + ":1:1: "));
+}
+
+}  // namespace
+}  // namespace tirefit

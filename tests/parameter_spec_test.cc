@@ -1,0 +1,238 @@
+// Tests of the --start/--params, --fix and --grid parsers
+// (tirefit/parameter_spec.h) against the real model descriptions.
+//
+// Parameter orders come from the models: magic-trick is (A, B, P) with start
+// values (10, 30, 2.5) (magic_trick.cc); pac89-fx is b0..b10 with Genta's
+// Ferrari set as start values (pacejka89_fx.cc). Beckman's grid is
+// A=9.5:9.75:0.125, B=30.5:31.5:0.125, P=2.25:2.5:0.125: 3 x 9 x 3 = 81 cells.
+
+#include "tirefit/parameter_spec.h"
+
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tirefit/model.h"
+#include "tirefit/model_info.h"
+#include "tirefit/status.h"
+
+namespace tirefit {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const ModelInfo& MagicTrickInfo() {
+  const Model* model = FindModel("magic-trick");
+  EXPECT_NE(model, nullptr);
+  return model->info();
+}
+
+const ModelInfo& Pac89Info() {
+  const Model* model = FindModel("pac89-fx");
+  EXPECT_NE(model, nullptr);
+  return model->info();
+}
+
+TEST(ModelsTest, ParameterNamesAreAsDocumented) {
+  EXPECT_EQ(MagicTrickInfo().ParameterList(), "A, B, P");
+  EXPECT_EQ(MagicTrickInfo().StartValues(), (std::vector<double>{10.0, 30.0, 2.5}));
+  ASSERT_EQ(Pac89Info().num_parameters(), 11);
+  for (int i = 0; i < 11; ++i) {
+    EXPECT_EQ(Pac89Info().parameters[i].name, "b" + std::to_string(i));
+  }
+}
+
+// ------------------------------------------------------ ParseParameterValues
+
+TEST(ParseParameterValuesTest, OverwritesNamedEntriesOnly) {
+  std::vector<double> values = MagicTrickInfo().StartValues();
+  const Status status = ParseParameterValues("P=2.375,A=9.625", "--start", MagicTrickInfo(), &values);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(values, (std::vector<double>{9.625, 30.0, 2.375}));
+}
+
+TEST(ParseParameterValuesTest, DistinguishesB1FromB10) {
+  std::vector<double> values(11, 0.0);
+  const Status status =
+      ParseParameterValues("b10=-0.5,b1=2e-1,b0=+1.65", "--params", Pac89Info(), &values);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(values[0], 1.65);
+  EXPECT_EQ(values[1], 0.2);
+  EXPECT_EQ(values[10], -0.5);
+  for (int i = 2; i < 10; ++i) EXPECT_EQ(values[static_cast<size_t>(i)], 0.0) << i;
+}
+
+TEST(ParseParameterValuesTest, EmptySpecChangesNothing) {
+  std::vector<double> values = {1.0, 2.0, 3.0};
+  EXPECT_TRUE(ParseParameterValues("", "--start", MagicTrickInfo(), &values).ok());
+  EXPECT_EQ(values, (std::vector<double>{1.0, 2.0, 3.0}));
+}
+
+struct BadSpec {
+  const char* name;
+  const char* spec;
+  const char* prefix;  // exact start of the message
+  const char* detail;
+};
+
+class BadValuesTest : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(BadValuesTest, IsRejectedNamingTheFlag) {
+  const BadSpec& bad = GetParam();
+  std::vector<double> values = MagicTrickInfo().StartValues();
+  const Status status = ParseParameterValues(bad.spec, "--params", MagicTrickInfo(), &values);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith(bad.prefix));
+  EXPECT_THAT(status.message(), HasSubstr(bad.detail));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, BadValuesTest,
+    ::testing::Values(
+        BadSpec{"UnknownName", "Q=1", "--params: ",
+                "model magic-trick has no parameter 'Q' (parameters: A, B, P)"},
+        BadSpec{"NamesAreCaseSensitive", "a=1", "--params: ", "no parameter 'a'"},
+        BadSpec{"OtherModelsName", "b0=1", "--params: ", "no parameter 'b0'"},
+        BadSpec{"Duplicate", "A=1,B=2,A=3", "--params: ", "parameter 'A' given twice"},
+        BadSpec{"MissingEquals", "A", "--params: ", "'A' is not NAME=VALUE"},
+        BadSpec{"MissingEqualsSecond", "A=1,B", "--params: ", "'B' is not NAME=VALUE"},
+        BadSpec{"ColonInsteadOfEquals", "A:1", "--params: ", "is not NAME=VALUE"},
+        BadSpec{"TrailingComma", "A=1,", "--params: ", "'' is not NAME=VALUE"},
+        BadSpec{"EmptyName", "=1", "--params: ", "no parameter ''"},
+        BadSpec{"EmptyValue", "A=", "--params A: ", "not a plain decimal number"},
+        BadSpec{"NonNumeric", "B=abc", "--params B: ", "'abc' is not a plain decimal number"},
+        BadSpec{"NaN", "P=nan", "--params P: ", "not a plain decimal number"},
+        BadSpec{"Inf", "P=inf", "--params P: ", "not a plain decimal number"},
+        BadSpec{"Hex", "A=0x10", "--params A: ", "not a plain decimal number"},
+        BadSpec{"Range", "A=1:2:1", "--params A: ", "not a plain decimal number"},
+        BadSpec{"Overflow", "A=1e999", "--params A: ", "out of the range of a double"}),
+    [](const ::testing::TestParamInfo<BadSpec>& info) { return std::string(info.param.name); });
+
+// ------------------------------------------------------- ParseParameterNames
+
+TEST(ParseParameterNamesTest, ResolvesNamesInGivenOrder) {
+  std::vector<int> indices = {99};  // replaced, not appended to
+  const Status status = ParseParameterNames("P,A", "--fix", MagicTrickInfo(), &indices);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(indices, (std::vector<int>{2, 0}));
+}
+
+TEST(ParseParameterNamesTest, Pac89FixSet) {
+  // The fix set of the Ferrari recovery in the CLI test.
+  std::vector<int> indices;
+  const Status status =
+      ParseParameterNames("b1,b3,b5,b6,b7,b9,b10", "--fix", Pac89Info(), &indices);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(indices, (std::vector<int>{1, 3, 5, 6, 7, 9, 10}));
+}
+
+TEST(ParseParameterNamesTest, EmptySpecGivesNoIndices) {
+  std::vector<int> indices = {1};
+  EXPECT_TRUE(ParseParameterNames("", "--fix", MagicTrickInfo(), &indices).ok());
+  EXPECT_TRUE(indices.empty());
+}
+
+TEST(ParseParameterNamesTest, UnknownNameIsRejected) {
+  std::vector<int> indices;
+  const Status status = ParseParameterNames("A,Z", "--fix", MagicTrickInfo(), &indices);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(status.message(),
+            "--fix: model magic-trick has no parameter 'Z' (parameters: A, B, P)");
+}
+
+TEST(ParseParameterNamesTest, AssignmentIsNotAName) {
+  std::vector<int> indices;
+  const Status status = ParseParameterNames("A=1", "--fix", MagicTrickInfo(), &indices);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith("--fix: "));
+  EXPECT_THAT(status.message(), HasSubstr("'A=1'"));
+}
+
+TEST(ParseParameterNamesTest, DuplicateIsRejected) {
+  std::vector<int> indices;
+  const Status status = ParseParameterNames("b2,b0,b2", "--fix", Pac89Info(), &indices);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(status.message(), "--fix: parameter 'b2' given twice");
+}
+
+TEST(ParseParameterNamesTest, TrailingCommaIsRejected) {
+  std::vector<int> indices;
+  const Status status = ParseParameterNames("A,", "--fix", MagicTrickInfo(), &indices);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith("--fix: "));
+}
+
+// ------------------------------------------------------------ ParseGridAxes
+
+TEST(ParseGridAxesTest, BeckmanGrid) {
+  std::vector<GridAxis> axes;
+  const Status status = ParseGridAxes("A=9.5:9.75:0.125,B=30.5:31.5:0.125,P=2.25:2.5:0.125",
+                                      "--grid", MagicTrickInfo(), &axes);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(axes.size(), 3u);
+  EXPECT_EQ(axes[0].parameter, 0);
+  EXPECT_EQ(axes[1].parameter, 1);
+  EXPECT_EQ(axes[2].parameter, 2);
+  EXPECT_EQ(axes[0].range.Values(), (std::vector<double>{9.5, 9.625, 9.75}));
+  EXPECT_EQ(axes[1].range.size(), 9);
+  EXPECT_EQ(axes[1].range.value(4), 31.0);  // Beckman's best B
+  EXPECT_EQ(axes[2].range.Values(), (std::vector<double>{2.25, 2.375, 2.5}));
+  EXPECT_EQ(axes[0].range.size() * axes[1].range.size() * axes[2].range.size(), 81);
+}
+
+TEST(ParseGridAxesTest, KeepsTheGivenLoopOrder) {
+  std::vector<GridAxis> axes;
+  const Status status =
+      ParseGridAxes("P=2.25:2.5:0.125,A=9.5,B=30:31:1", "--grid", MagicTrickInfo(), &axes);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(axes.size(), 3u);
+  EXPECT_EQ(axes[0].parameter, 2);  // outermost loop first
+  EXPECT_EQ(axes[1].parameter, 0);
+  EXPECT_EQ(axes[2].parameter, 1);
+  EXPECT_EQ(axes[1].range.size(), 1);
+  EXPECT_EQ(axes[1].range.value(0), 9.5);
+  EXPECT_EQ(axes[2].range.Values(), (std::vector<double>{30.0, 31.0}));
+}
+
+TEST(ParseGridAxesTest, Pac89Axes) {
+  std::vector<GridAxis> axes = {GridAxis{}};  // replaced, not appended to
+  const Status status =
+      ParseGridAxes("b10=-1:1:1,b2=1600:1700:50", "--grid", Pac89Info(), &axes);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(axes.size(), 2u);
+  EXPECT_EQ(axes[0].parameter, 10);
+  EXPECT_EQ(axes[1].parameter, 2);
+  EXPECT_EQ(axes[1].range.Values(), (std::vector<double>{1600.0, 1650.0, 1700.0}));
+}
+
+class BadGridTest : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(BadGridTest, IsRejectedNamingTheFlag) {
+  const BadSpec& bad = GetParam();
+  std::vector<GridAxis> axes;
+  const Status status = ParseGridAxes(bad.spec, "--grid", MagicTrickInfo(), &axes);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith(bad.prefix));
+  EXPECT_THAT(status.message(), HasSubstr(bad.detail));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, BadGridTest,
+    ::testing::Values(
+        BadSpec{"Empty", "", "--grid: ", "no parameter to search"},
+        BadSpec{"UnknownName", "A=1:2:1,C=1:2:1", "--grid: ", "no parameter 'C' (parameters: A, B, P)"},
+        BadSpec{"Duplicate", "B=1:2:1,B=3", "--grid: ", "parameter 'B' given twice"},
+        BadSpec{"MissingEquals", "A9.5:9.75:0.125", "--grid: ", "is not NAME=VALUE"},
+        BadSpec{"HiBelowLo", "A=2:1:1", "--grid A: ", "has hi < lo"},
+        BadSpec{"ZeroStep", "P=1:2:0", "--grid P: ", "step > 0"},
+        BadSpec{"TwoParts", "A=1:2", "--grid A: ", "is not lo:hi:step"},
+        BadSpec{"NonNumeric", "B=x:2:1", "--grid B: ", "not a plain decimal number"},
+        BadSpec{"EmptyRange", "A=", "--grid A: ", "not a plain decimal number"},
+        BadSpec{"TooManyValues", "A=0:1:1e-13", "--grid A: ", "more than 10^12 values"}),
+    [](const ::testing::TestParamInfo<BadSpec>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace tirefit

@@ -11,7 +11,7 @@
 #include <glog/logging.h>
 
 #include "numbers.h"
-#include "thread_count.h"
+#include "parallel.h"
 
 namespace tirefit {
 namespace {
@@ -144,7 +144,7 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   }
 
   ceres::Problem problem;
-  model.AddResiduals(data, options.rows_per_block, params.data(), &problem);
+  model.AddResiduals(data, options.rows_per_block, options.derivatives, params.data(), &problem);
   if (!options.fixed.empty()) {
     problem.SetManifold(params.data(), new ceres::SubsetManifold(n, options.fixed));
   }

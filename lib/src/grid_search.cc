@@ -6,12 +6,13 @@
 #include <limits>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include <glog/logging.h>
 
+#include "fast_kernel.h"
+#include "grid_cells.h"
 #include "numbers.h"
-#include "thread_count.h"
+#include "parallel.h"
 
 namespace tirefit {
 namespace {
@@ -27,39 +28,6 @@ double SecondsSince(Clock::time_point start) {
 // block's χ² array small.
 constexpr int64_t kEvaluationsPerBlock = 1 << 24;
 
-// The cells of a grid in loop order (the last axis varies fastest), each
-// decoded into a full parameter vector.
-class GridCells {
- public:
-  GridCells(const GridSearchOptions& options, const std::vector<double>& base)
-      : base_(base) {
-    for (const GridAxis& axis : options.axes) {
-      parameters_.push_back(axis.parameter);
-      values_.push_back(axis.range.Values());
-    }
-  }
-
-  int64_t count() const {
-    int64_t total = 1;
-    for (const auto& values : values_) total *= static_cast<int64_t>(values.size());
-    return total;
-  }
-
-  void Decode(int64_t cell, std::vector<double>* params) const {
-    *params = base_;
-    for (size_t a = values_.size(); a-- > 0;) {
-      const int64_t size = static_cast<int64_t>(values_[a].size());
-      (*params)[parameters_[a]] = values_[a][static_cast<size_t>(cell % size)];
-      cell /= size;
-    }
-  }
-
- private:
-  std::vector<double> base_;
-  std::vector<int> parameters_;
-  std::vector<std::vector<double>> values_;
-};
-
 // χ² of cells [begin, end) into chi2[0 .. end − begin), split over threads.
 void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cells, int64_t begin,
                    int64_t end, int num_threads, std::vector<double>* chi2) {
@@ -71,14 +39,44 @@ void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cel
       (*chi2)[static_cast<size_t>(c - begin)] = model.ChiSquare(params.data(), data);
     }
   };
-  const int64_t n = end - begin;
-  const int threads = static_cast<int>(std::min<int64_t>(num_threads, n));
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) {
-    workers.emplace_back(work, begin + n * t / threads, begin + n * (t + 1) / threads);
+  ParallelFor(num_threads, end - begin, [&](int, int64_t first, int64_t last) {
+    work(begin + first, begin + last);
+  });
+}
+
+// The plain search: the formula's χ² at every cell, in blocks spread over
+// the threads, scanned in loop order.
+void SearchEveryCell(const Model& model, const FitData& data, const GridSearchOptions& options,
+                     Clock::time_point start, GridSearchSummary* summary) {
+  const GridCells cells(options, options.fixed_values);
+  summary->chi2 = std::numeric_limits<double>::infinity();
+  const int64_t block = std::max<int64_t>(1, kEvaluationsPerBlock / std::max<int64_t>(1, data.num_rows()));
+  std::vector<double> chi2;
+  std::vector<double> params;
+  double last_progress = 0.0;
+  for (int64_t begin = 0; begin < summary->cells; begin += block) {
+    const int64_t end = std::min(begin + block, summary->cells);
+    EvaluateBlock(model, data, cells, begin, end, summary->num_threads, &chi2);
+    for (int64_t c = begin; c < end; ++c) {
+      const double value = chi2[static_cast<size_t>(c - begin)];
+      if (!std::isfinite(value)) {
+        ++summary->non_finite_cells;
+      } else if (value < summary->chi2) {
+        cells.Decode(c, &params);
+        summary->chi2 = value;
+        summary->parameters = params;
+        summary->trace.push_back({value, params});
+      }
+    }
+    const double elapsed = SecondsSince(start);
+    if (options.show_progress && elapsed > 1.0 && elapsed - last_progress >= 1.0) {
+      last_progress = elapsed;
+      std::fprintf(stderr, "grid: %lld of %lld cells (%.0f%%), best chi2 %.6g, %.1f s\n",
+                   static_cast<long long>(end), static_cast<long long>(summary->cells),
+                   100.0 * static_cast<double>(end) / static_cast<double>(summary->cells),
+                   summary->chi2, elapsed);
+    }
   }
-  work(begin, begin + n / threads);
-  for (std::thread& worker : workers) worker.join();
 }
 
 }  // namespace
@@ -139,40 +137,23 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
   }
   CHECK_EQ(data.num_inputs, info.num_inputs());
   const Clock::time_point start = Clock::now();
-  const GridCells cells(options, options.fixed_values.empty() ? info.StartValues()
-                                                              : options.fixed_values);
+  GridSearchOptions resolved = options;
+  if (resolved.fixed_values.empty()) resolved.fixed_values = info.StartValues();
   *summary = GridSearchSummary();
   summary->num_threads = ResolveThreadCount(options.num_threads);
-  summary->cells = cells.count();
+  summary->cells = GridCells(resolved, resolved.fixed_values).count();
   summary->evaluations = summary->cells * data.num_rows();
-  summary->chi2 = std::numeric_limits<double>::infinity();
 
-  const int64_t block = std::max<int64_t>(1, kEvaluationsPerBlock / std::max<int64_t>(1, data.num_rows()));
-  std::vector<double> chi2;
-  std::vector<double> params;
-  double last_progress = 0.0;
-  for (int64_t begin = 0; begin < summary->cells; begin += block) {
-    const int64_t end = std::min(begin + block, summary->cells);
-    EvaluateBlock(model, data, cells, begin, end, summary->num_threads, &chi2);
-    for (int64_t c = begin; c < end; ++c) {
-      const double value = chi2[static_cast<size_t>(c - begin)];
-      if (!std::isfinite(value)) {
-        ++summary->non_finite_cells;
-      } else if (value < summary->chi2) {
-        cells.Decode(c, &params);
-        summary->chi2 = value;
-        summary->parameters = params;
-        summary->trace.push_back({value, params});
-      }
+  const FastKernel* kernel = options.use_fast_kernel ? model.fast_kernel() : nullptr;
+  if (kernel != nullptr && kernel->SearchGrid(data, resolved, summary->num_threads, summary)) {
+    // The structured search's algebra agrees with the formula to round-off;
+    // report the formula's own χ².
+    for (GridImprovement& step : summary->trace) {
+      step.chi2 = model.ChiSquare(step.parameters.data(), data);
     }
-    const double elapsed = SecondsSince(start);
-    if (options.show_progress && elapsed > 1.0 && elapsed - last_progress >= 1.0) {
-      last_progress = elapsed;
-      std::fprintf(stderr, "grid: %lld of %lld cells (%.0f%%), best chi2 %.6g, %.1f s\n",
-                   static_cast<long long>(end), static_cast<long long>(summary->cells),
-                   100.0 * static_cast<double>(end) / static_cast<double>(summary->cells),
-                   summary->chi2, elapsed);
-    }
+    if (!summary->trace.empty()) summary->chi2 = summary->trace.back().chi2;
+  } else {
+    SearchEveryCell(model, data, resolved, start, summary);
   }
   summary->seconds = SecondsSince(start);
   if (summary->parameters.empty()) {

@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 
 #include "block_residual.h"
+#include "magic_trick_kernel.h"
 #include "tirefit/magic_trick.h"
 #include "tirefit/model.h"
 #include "tirefit/pacejka89_fx.h"
@@ -19,6 +20,8 @@ namespace {
 template <typename Formula>
 class FormulaModel final : public Model {
  public:
+  explicit FormulaModel(const FastKernel* kernel = nullptr) : kernel_(kernel) {}
+
   const ModelInfo& info() const override { return Formula::Info(); }
 
   double Evaluate(const double* params, const double* inputs) const override {
@@ -36,9 +39,13 @@ class FormulaModel final : public Model {
     return sum;
   }
 
-  void AddResiduals(const FitData& data, int rows_per_block, double* params,
-                    ceres::Problem* problem) const override {
+  void AddResiduals(const FitData& data, int rows_per_block, Derivatives derivatives,
+                    double* params, ceres::Problem* problem) const override {
     CHECK_GT(rows_per_block, 0);
+    if (derivatives == Derivatives::kAnalytic && kernel_ != nullptr) {
+      kernel_->AddResiduals(data, rows_per_block, params, problem);
+      return;
+    }
     CHECK_EQ(data.num_inputs, static_cast<int>(Formula::kNumInputs));
     using Cost = ceres::AutoDiffCostFunction<BlockResidual<Formula>, ceres::DYNAMIC,
                                              Formula::kNumParameters>;
@@ -49,11 +56,18 @@ class FormulaModel final : public Model {
           nullptr, params);
     }
   }
+
+  const FastKernel* fast_kernel() const override { return kernel_; }
+
+ private:
+  const FastKernel* kernel_;
 };
 
 const std::vector<const Model*>& Registry() {
-  static const FormulaModel<MagicTrick> magic_trick;
-  static const FormulaModel<MagicTrickUnscaled> magic_trick_unscaled;
+  static const MagicTrickKernel scaled_kernel(/*load_scaled=*/true);
+  static const MagicTrickKernel unscaled_kernel(/*load_scaled=*/false);
+  static const FormulaModel<MagicTrick> magic_trick(&scaled_kernel);
+  static const FormulaModel<MagicTrickUnscaled> magic_trick_unscaled(&unscaled_kernel);
   static const FormulaModel<Pacejka89Fx> pacejka89_fx;
   static const std::vector<const Model*> models = {&magic_trick, &magic_trick_unscaled,
                                                    &pacejka89_fx};

@@ -26,6 +26,9 @@ struct FitOptions {
   std::vector<double> start;
   /// Parameters held at their start values (indices, model order).
   std::vector<int> fixed;
+  /// Analytic (the model's vectorised kernel, where it has one) or automatic
+  /// derivatives; both reach the same optimum.
+  Derivatives derivatives = Derivatives::kAnalytic;
   /// Keep free parameters within the model's bounds.
   bool use_bounds = true;
   LinearSolver linear_solver = LinearSolver::kDenseQr;

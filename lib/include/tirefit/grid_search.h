@@ -24,6 +24,11 @@ struct GridSearchOptions {
   std::vector<double> fixed_values;
   /// Worker threads; 0 uses every core.
   int num_threads = 0;
+  /// Use the model's structured search where it has one (the Magic Trick:
+  /// B projected out, |x|^P shared across A). The plain search, which
+  /// evaluates the formula at every cell, is the reference; both find the
+  /// same best cell.
+  bool use_fast_kernel = true;
   /// Print a progress line to stderr about once a second once the search has
   /// run for longer than a second.
   bool show_progress = false;

@@ -13,6 +13,17 @@ class Problem;
 
 namespace tirefit {
 
+class FastKernel;
+
+/// How a fit differentiates the residuals.
+enum class Derivatives {
+  /// The model's vectorised, hand-derived kernel where it has one (the Magic
+  /// Trick), else automatic. Tests hold every kernel to the formula.
+  kAnalytic,
+  /// ceres::Jet through the templated formula: the reference.
+  kAutomatic,
+};
+
 /// A tire model as the search and fit machinery see it: one templated formula
 /// (MagicTrick, Pacejka89Fx, ...) behind a uniform interface. Every method
 /// evaluates that same formula: with doubles for Evaluate and ChiSquare, with
@@ -33,8 +44,11 @@ class Model {
   /// `rows_per_block` rows to a residual block, all on the one parameter
   /// block `params` (of info().num_parameters() doubles, which must outlive
   /// the problem, as must `data`).
-  virtual void AddResiduals(const FitData& data, int rows_per_block, double* params,
-                            ceres::Problem* problem) const = 0;
+  virtual void AddResiduals(const FitData& data, int rows_per_block, Derivatives derivatives,
+                            double* params, ceres::Problem* problem) const = 0;
+
+  /// The model's vectorised kernel, or nullptr (used by Fit and GridSearch).
+  virtual const FastKernel* fast_kernel() const = 0;
 };
 
 /// The model called `name` ("magic-trick", "magic-trick-unscaled",
