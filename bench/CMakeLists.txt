@@ -1,1 +1,10 @@
+# Google Benchmark binaries; bench/run.sh builds them, makes the data and
+# runs them beside the scipy/numpy peers.
+function(tirefit_add_benchmark name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE tirefit benchmark::benchmark glog::glog tirefit_warnings)
+endfunction()
 
+tirefit_add_benchmark(grid_benchmark)
+tirefit_add_benchmark(fit_benchmark)
+tirefit_add_benchmark(ingest_benchmark)

@@ -1,4 +1,5 @@
 add_library(tirefit
+  src/compressed_block_cost.cc
   src/csv.cc
   src/dataset.cc
   src/file_io.cc

@@ -100,8 +100,17 @@ TEST(Fit, SolversAndBlockSizesReachTheSameOptimum) {
   ExpectRelativelyNear(FitOrDie(MagicTrickModel(), data, cholesky).parameters,
                        reference.parameters, 2e-8);
   FitOptions one_row_blocks;
-  one_row_blocks.rows_per_block = 1;
+  one_row_blocks.residuals.rows_per_block = 1;
   ExpectRelativelyNear(FitOrDie(MagicTrickModel(), data, one_row_blocks).parameters,
+                       reference.parameters, 2e-8);
+  FitOptions uncompressed;
+  uncompressed.residuals.compress_blocks = false;
+  ExpectRelativelyNear(FitOrDie(MagicTrickModel(), data, uncompressed).parameters,
+                       reference.parameters, 2e-8);
+  FitOptions autodiff;
+  autodiff.residuals.derivatives = Derivatives::kAutomatic;
+  autodiff.residuals.rows_per_block = 100;
+  ExpectRelativelyNear(FitOrDie(MagicTrickModel(), data, autodiff).parameters,
                        reference.parameters, 2e-8);
   FitOptions unbounded;
   unbounded.use_bounds = false;

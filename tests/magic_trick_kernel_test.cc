@@ -19,7 +19,11 @@ void EvaluateProblem(const Model& model, const FitData& data, Derivatives deriva
                      std::vector<double> params, std::vector<double>* residuals,
                      ceres::CRSMatrix* jacobian) {
   ceres::Problem problem;
-  model.AddResiduals(data, 7, derivatives, params.data(), &problem);  // odd block size
+  ResidualOptions options;
+  options.rows_per_block = 7;  // an odd size, and a short last block
+  options.derivatives = derivatives;
+  options.compress_blocks = false;
+  model.AddResiduals(data, options, params.data(), &problem);
   problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, residuals, nullptr, jacobian);
 }
 
@@ -75,10 +79,10 @@ TEST(MagicTrickKernel, AnalyticFitReachesTheAutoDiffOptimum) {
                              : testing::SyntheticData(name, {8.0, 2e5, 2.2}, {{-0.3, 0.3, 0.005}},
                                                       30.0, 3);
     FitOptions options;
-    options.derivatives = Derivatives::kAnalytic;
+    options.residuals.derivatives = Derivatives::kAnalytic;
     FitSummary fast, reference;
     ASSERT_TRUE(Fit(model, data, options, &fast).ok());
-    options.derivatives = Derivatives::kAutomatic;
+    options.residuals.derivatives = Derivatives::kAutomatic;
     ASSERT_TRUE(Fit(model, data, options, &reference).ok());
     EXPECT_TRUE(fast.converged && reference.converged);
     for (int i = 0; i < 3; ++i) {

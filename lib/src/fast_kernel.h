@@ -3,6 +3,7 @@
 
 #include "tirefit/fit_data.h"
 #include "tirefit/grid_search.h"
+#include "tirefit/model.h"
 
 namespace ceres {
 class Problem;
@@ -20,7 +21,7 @@ class FastKernel {
 
   /// Adds residual blocks with analytic Jacobians, evaluated over whole
   /// blocks at once, on the parameter block `params`.
-  virtual void AddResiduals(const FitData& data, int rows_per_block, double* params,
+  virtual void AddResiduals(const FitData& data, const ResidualOptions& options, double* params,
                             ceres::Problem* problem) const = 0;
 
   /// Searches the grid exploiting the model's structure. Fills

@@ -1,5 +1,6 @@
 #include "tirefit/fit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -34,14 +35,15 @@ ceres::LinearSolverType ToCeres(LinearSolver solver) {
   return ceres::DENSE_QR;
 }
 
-ceres::Solver::Options SolverOptions(const FitOptions& options) {
+ceres::Solver::Options SolverOptions(const FitOptions& options, int num_blocks) {
   ceres::Solver::Options solver;
   solver.linear_solver_type = ToCeres(options.linear_solver);
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = options.gradient_tolerance;
   solver.parameter_tolerance = options.parameter_tolerance;
-  solver.num_threads = ResolveThreadCount(options.num_threads);
+  // More threads than residual blocks only cost their start-up.
+  solver.num_threads = std::max(1, std::min(ResolveThreadCount(options.num_threads), num_blocks));
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   return solver;
@@ -109,7 +111,7 @@ bool FitOptions::IsValid(const ModelInfo& model, std::string* error) const {
       }
     }
   }
-  if (max_iterations <= 0 || rows_per_block <= 0 || num_threads < 0) {
+  if (max_iterations <= 0 || residuals.rows_per_block <= 0 || num_threads < 0) {
     *error = "fit: max_iterations and rows_per_block must be > 0, num_threads >= 0";
     return false;
   }
@@ -144,7 +146,7 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   }
 
   ceres::Problem problem;
-  model.AddResiduals(data, options.rows_per_block, options.derivatives, params.data(), &problem);
+  model.AddResiduals(data, options.residuals, params.data(), &problem);
   if (!options.fixed.empty()) {
     problem.SetManifold(params.data(), new ceres::SubsetManifold(n, options.fixed));
   }
@@ -155,7 +157,7 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
     problem.SetParameterUpperBound(params.data(), i, info.parameters[i].upper);
   }
   ceres::Solver::Summary ceres_summary;
-  ceres::Solve(SolverOptions(options), &problem, &ceres_summary);
+  ceres::Solve(SolverOptions(options, problem.NumResidualBlocks()), &problem, &ceres_summary);
 
   summary->parameters = params;
   summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;

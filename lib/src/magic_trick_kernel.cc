@@ -11,6 +11,7 @@
 #include <ceres/problem.h>
 #include <glog/logging.h>
 
+#include "compressed_block_cost.h"
 #include "grid_cells.h"
 #include "parallel.h"
 #include "tirefit/magic_trick.h"
@@ -191,13 +192,14 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid,
 
 }  // namespace
 
-void MagicTrickKernel::AddResiduals(const FitData& data, int rows_per_block, double* params,
-                                    ceres::Problem* problem) const {
-  CHECK_GT(rows_per_block, 0);
+void MagicTrickKernel::AddResiduals(const FitData& data, const ResidualOptions& options,
+                                    double* params, ceres::Problem* problem) const {
+  CHECK_GT(options.rows_per_block, 0);
   const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_);
-  for (int64_t begin = 0; begin < data.num_rows(); begin += rows_per_block) {
-    const int n = static_cast<int>(std::min<int64_t>(rows_per_block, data.num_rows() - begin));
-    problem->AddResidualBlock(new BlockCost(columns, begin, n), nullptr, params);
+  for (int64_t begin = 0; begin < data.num_rows(); begin += options.rows_per_block) {
+    const int n =
+        static_cast<int>(std::min<int64_t>(options.rows_per_block, data.num_rows() - begin));
+    AddBlock(new BlockCost(columns, begin, n), options.compress_blocks, params, problem);
   }
 }
 

@@ -21,7 +21,7 @@ class MagicTrickKernel final : public FastKernel {
  public:
   explicit MagicTrickKernel(bool load_scaled) : load_scaled_(load_scaled) {}
 
-  void AddResiduals(const FitData& data, int rows_per_block, double* params,
+  void AddResiduals(const FitData& data, const ResidualOptions& options, double* params,
                     ceres::Problem* problem) const override;
   bool SearchGrid(const FitData& data, const GridSearchOptions& options, int num_threads,
                   GridSearchSummary* summary) const override;

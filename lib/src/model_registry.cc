@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 
 #include "block_residual.h"
+#include "compressed_block_cost.h"
 #include "magic_trick_kernel.h"
 #include "tirefit/magic_trick.h"
 #include "tirefit/model.h"
@@ -39,21 +40,20 @@ class FormulaModel final : public Model {
     return sum;
   }
 
-  void AddResiduals(const FitData& data, int rows_per_block, Derivatives derivatives,
-                    double* params, ceres::Problem* problem) const override {
-    CHECK_GT(rows_per_block, 0);
-    if (derivatives == Derivatives::kAnalytic && kernel_ != nullptr) {
-      kernel_->AddResiduals(data, rows_per_block, params, problem);
+  void AddResiduals(const FitData& data, const ResidualOptions& options, double* params,
+                    ceres::Problem* problem) const override {
+    CHECK_GT(options.rows_per_block, 0);
+    if (options.derivatives == Derivatives::kAnalytic && kernel_ != nullptr) {
+      kernel_->AddResiduals(data, options, params, problem);
       return;
     }
     CHECK_EQ(data.num_inputs, static_cast<int>(Formula::kNumInputs));
     using Cost = ceres::AutoDiffCostFunction<BlockResidual<Formula>, ceres::DYNAMIC,
                                              Formula::kNumParameters>;
-    for (int64_t begin = 0; begin < data.num_rows(); begin += rows_per_block) {
-      const int64_t end = std::min<int64_t>(begin + rows_per_block, data.num_rows());
-      problem->AddResidualBlock(
-          new Cost(new BlockResidual<Formula>(data, begin, end), static_cast<int>(end - begin)),
-          nullptr, params);
+    for (int64_t begin = 0; begin < data.num_rows(); begin += options.rows_per_block) {
+      const int64_t end = std::min<int64_t>(begin + options.rows_per_block, data.num_rows());
+      AddBlock(new Cost(new BlockResidual<Formula>(data, begin, end), static_cast<int>(end - begin)),
+               options.compress_blocks, params, problem);
     }
   }
 

@@ -26,9 +26,10 @@ struct FitOptions {
   std::vector<double> start;
   /// Parameters held at their start values (indices, model order).
   std::vector<int> fixed;
-  /// Analytic (the model's vectorised kernel, where it has one) or automatic
-  /// derivatives; both reach the same optimum.
-  Derivatives derivatives = Derivatives::kAnalytic;
+  /// How the residuals are laid out: rows per block, analytic (the model's
+  /// vectorised kernel, where it has one) or automatic derivatives, block
+  /// compression. Every choice reaches the same optimum.
+  ResidualOptions residuals;
   /// Keep free parameters within the model's bounds.
   bool use_bounds = true;
   LinearSolver linear_solver = LinearSolver::kDenseQr;
@@ -39,9 +40,6 @@ struct FitOptions {
   double function_tolerance = 1e-15;
   double gradient_tolerance = 1e-15;
   double parameter_tolerance = 1e-14;
-  /// Residuals per residual block: one block per row costs an order of
-  /// magnitude more time on large data.
-  int rows_per_block = 1024;
   /// Threads for residual and Jacobian evaluation; 0 uses every core.
   int num_threads = 0;
 

@@ -24,6 +24,19 @@ enum class Derivatives {
   kAutomatic,
 };
 
+/// How a model's residuals are laid out for Ceres.
+struct ResidualOptions {
+  /// Rows per residual block: one block per row costs an order of magnitude
+  /// more time on large data.
+  int rows_per_block = 4096;
+  Derivatives derivatives = Derivatives::kAnalytic;
+  /// Replace each block's n residuals by k + 1 that give the same cost,
+  /// gradient and Gauss-Newton Hessian (the block's QR factor; see
+  /// lib/src/compressed_block_cost.h), so that Ceres' linear algebra scales
+  /// with the number of blocks, not rows. Off: every row is a residual.
+  bool compress_blocks = true;
+};
+
 /// A tire model as the search and fit machinery see it: one templated formula
 /// (MagicTrick, Pacejka89Fx, ...) behind a uniform interface. Every method
 /// evaluates that same formula: with doubles for Evaluate and ChiSquare, with
@@ -41,11 +54,11 @@ class Model {
   virtual double ChiSquare(const double* params, const FitData& data) const = 0;
 
   /// Adds the residuals y_r − F(params, inputs_r) of all rows to `problem`,
-  /// `rows_per_block` rows to a residual block, all on the one parameter
-  /// block `params` (of info().num_parameters() doubles, which must outlive
-  /// the problem, as must `data`).
-  virtual void AddResiduals(const FitData& data, int rows_per_block, Derivatives derivatives,
-                            double* params, ceres::Problem* problem) const = 0;
+  /// laid out as `options` says, all on the one parameter block `params` (of
+  /// info().num_parameters() doubles, which must outlive the problem, as
+  /// must `data`).
+  virtual void AddResiduals(const FitData& data, const ResidualOptions& options, double* params,
+                            ceres::Problem* problem) const = 0;
 
   /// The model's vectorised kernel, or nullptr (used by Fit and GridSearch).
   virtual const FastKernel* fast_kernel() const = 0;

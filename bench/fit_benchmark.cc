@@ -1,0 +1,51 @@
+// Ceres fits of the Magic Trick, end to end inside the library (problem
+// set-up included), from Beckman's grid seed.
+
+#include <benchmark/benchmark.h>
+
+#include "bench_data.h"
+
+namespace tirefit::bench {
+namespace {
+
+void RunFit(benchmark::State& state, const std::string& data_name, Derivatives derivatives,
+            LinearSolver solver) {
+  const FitData data = LoadOrDie(data_name);
+  const double rss_with_data = PeakRssBytes();
+  const Model& model = *FindModel("magic-trick");
+  FitOptions options;
+  options.start = {9.625, 31.0, 2.375};
+  options.residuals.derivatives = derivatives;
+  options.linear_solver = solver;
+  options.residuals.rows_per_block = static_cast<int>(state.range(0));
+  FitSummary summary;
+  for (auto _ : state) {
+    const Status status = Fit(model, data, options, &summary);
+    if (!status.ok() || !summary.converged) state.SkipWithError("fit failed");
+    benchmark::DoNotOptimize(summary.parameters.data());
+  }
+  const double rows = static_cast<double>(data.num_rows());
+  state.counters["rows"] = rows;
+  state.counters["iterations"] = summary.iterations;
+  state.counters["A"] = summary.parameters[0];
+  state.counters["B"] = summary.parameters[1];
+  state.counters["P"] = summary.parameters[2];
+  state.counters["chi2"] = summary.chi2;
+  // Memory the fit adds on top of the loaded data, plus the data's own
+  // 24 bytes per row (slip, load, force), per data point. Peak RSS only
+  // grows, so run one benchmark per process for this to be the fit's.
+  state.counters["peak_bytes_per_point"] = (PeakRssBytes() - rss_with_data) / rows + 24.0;
+}
+
+void Args(benchmark::internal::Benchmark* b) { b->Arg(4096)->Unit(benchmark::kMillisecond); }
+
+BENCHMARK_CAPTURE(RunFit, small_336_analytic, "beckman-336", Derivatives::kAnalytic, LinearSolver::kDenseQr)->Apply(Args);
+BENCHMARK_CAPTURE(RunFit, small_336_autodiff, "beckman-336", Derivatives::kAutomatic, LinearSolver::kDenseQr)->Apply(Args);
+BENCHMARK_CAPTURE(RunFit, large_1m_analytic_cholesky, "beckman-1m", Derivatives::kAnalytic, LinearSolver::kDenseNormalCholesky)->Apply(Args);
+BENCHMARK_CAPTURE(RunFit, large_1m_analytic_qr, "beckman-1m", Derivatives::kAnalytic, LinearSolver::kDenseQr)->Apply(Args);
+BENCHMARK_CAPTURE(RunFit, large_1m_autodiff_cholesky, "beckman-1m", Derivatives::kAutomatic, LinearSolver::kDenseNormalCholesky)->Apply(Args);
+
+}  // namespace
+}  // namespace tirefit::bench
+
+BENCHMARK_MAIN();
