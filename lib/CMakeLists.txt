@@ -8,6 +8,7 @@ add_library(tirefit
   src/grid_search.cc
   src/magic_trick.cc
   src/magic_trick_kernel.cc
+  src/magic_trick_simd.cc
   src/model_info.cc
   src/model_registry.cc
   src/model_variables.cc
@@ -31,6 +32,10 @@ target_link_libraries(tirefit
   PUBLIC Ceres::ceres Eigen3::Eigen Threads::Threads
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tirefit_warnings>)
 set_target_properties(tirefit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The SIMD loops call glibc's libmvec exp/log (see src/magic_trick_simd.cc).
+set_source_files_properties(src/magic_trick_simd.cc PROPERTIES
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
+target_link_libraries(tirefit PRIVATE mvec)
 
 install(TARGETS tirefit EXPORT tirefitTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -321,6 +322,9 @@ struct UsageError {
   const char* names;  // what the message must mention (usually the flag)
 };
 
+// Names the case in failure messages instead of dumping its bytes.
+void PrintTo(const UsageError& value, std::ostream* os) { *os << value.name; }
+
 class CliUsageTest : public CliTest, public ::testing::WithParamInterface<UsageError> {};
 
 TEST_P(CliUsageTest, ExitsTwoWithOneLineNamingTheFlag) {
@@ -379,6 +383,9 @@ struct BadData {
   const char* detail;
   const char* command;
 };
+
+// Names the case in failure messages instead of dumping its bytes.
+void PrintTo(const BadData& value, std::ostream* os) { *os << value.name; }
 
 class CliBadDataTest : public CliTest, public ::testing::WithParamInterface<BadData> {};
 

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,8 @@ TEST(ParseCsvTest, ParsesPlainDecimalAndExponentForms) {
   // Each text is in the grammar [+-]?(digits[.digits]|.digits)([eE][+-]?digits)?
   // and its value is the nearest double to the decimal, as a C++ literal gives.
   const Dataset d =
-      ParseOk("v\n1e3\n1E-3\n-2.5e+2\n.5\n+3\n+.5e1\n007\n-0\n6.02214076e23\n1.7976931348623157e308\n");
+      ParseOk("v\n1e3\n1E-3\n-2.5e+2\n.5\n+3\n+.5e1\n007\n-0\n6.02214076e23\n"
+              "1.7976931348623157e308\n");
   EXPECT_EQ(d.column(0), (std::vector<double>{1e3, 1e-3, -2.5e2, 0.5, 3.0, 5.0, 7.0, -0.0,
                                               6.02214076e23, 1.7976931348623157e308}));
   EXPECT_TRUE(std::signbit(d.column(0)[7]));  // "-0" is negative zero
@@ -230,6 +232,9 @@ struct BadCsv {
   const char* prefix;  // exact start of the message: "t.csv:line:column: "
   const char* detail;  // a fragment of the explanation
 };
+
+// Names the case in failure messages instead of dumping its bytes.
+void PrintTo(const BadCsv& value, std::ostream* os) { *os << value.name; }
 
 class BadCsvTest : public ::testing::TestWithParam<BadCsv> {};
 

@@ -61,7 +61,8 @@ TEST(MakeFitDataTest, DefaultColumnsLaidOutRowMajor) {
 TEST(MakeFitDataTest, BundledBeckmanFileFitsEveryModel) {
   // datasets/beckman-ferrari-fx.csv has 336 rows of (slip_ratio, fz, fx).
   Dataset dataset;
-  ASSERT_TRUE(ReadCsv(std::string(TIREFIT_DATASETS_DIR) + "/beckman-ferrari-fx.csv", &dataset).ok());
+  const std::string path = std::string(TIREFIT_DATASETS_DIR) + "/beckman-ferrari-fx.csv";
+  ASSERT_TRUE(ReadCsv(path, &dataset).ok());
   for (const char* name : {"magic-trick", "pac89-fx"}) {
     FitData data;
     ASSERT_TRUE(MakeFitData(dataset, Info(name), {}, &data).ok()) << name;

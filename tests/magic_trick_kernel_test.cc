@@ -109,7 +109,9 @@ void ExpectSameSearch(const std::string& model_name, const FitData& data,
   ASSERT_EQ(fast.trace.size(), plain.trace.size());
   for (size_t i = 0; i < fast.trace.size(); ++i) {
     EXPECT_EQ(fast.trace[i].parameters, plain.trace[i].parameters) << "improvement " << i;
-    EXPECT_EQ(fast.trace[i].chi2, plain.trace[i].chi2);
+    // B projected out: χ²(B*) + Sgg·(B − B*)² instead of Σ(y − B·g)², two
+    // sums of non-negative terms, each good to a few ulps per row.
+    EXPECT_NEAR(fast.trace[i].chi2, plain.trace[i].chi2, 1e-12 * plain.trace[i].chi2);
   }
 }
 

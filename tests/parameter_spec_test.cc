@@ -8,6 +8,7 @@
 
 #include "tirefit/parameter_spec.h"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,8 @@ TEST(ModelsTest, ParameterNamesAreAsDocumented) {
 
 TEST(ParseParameterValuesTest, OverwritesNamedEntriesOnly) {
   std::vector<double> values = MagicTrickInfo().StartValues();
-  const Status status = ParseParameterValues("P=2.375,A=9.625", "--start", MagicTrickInfo(), &values);
+  const Status status =
+      ParseParameterValues("P=2.375,A=9.625", "--start", MagicTrickInfo(), &values);
   ASSERT_TRUE(status.ok()) << status.message();
   EXPECT_EQ(values, (std::vector<double>{9.625, 30.0, 2.375}));
 }
@@ -77,6 +79,9 @@ struct BadSpec {
   const char* prefix;  // exact start of the message
   const char* detail;
 };
+
+// Names the case in failure messages instead of dumping its bytes.
+void PrintTo(const BadSpec& value, std::ostream* os) { *os << value.name; }
 
 class BadValuesTest : public ::testing::TestWithParam<BadSpec> {};
 
@@ -223,7 +228,8 @@ INSTANTIATE_TEST_SUITE_P(
     All, BadGridTest,
     ::testing::Values(
         BadSpec{"Empty", "", "--grid: ", "no parameter to search"},
-        BadSpec{"UnknownName", "A=1:2:1,C=1:2:1", "--grid: ", "no parameter 'C' (parameters: A, B, P)"},
+        BadSpec{"UnknownName", "A=1:2:1,C=1:2:1", "--grid: ",
+                "no parameter 'C' (parameters: A, B, P)"},
         BadSpec{"Duplicate", "B=1:2:1,B=3", "--grid: ", "parameter 'B' given twice"},
         BadSpec{"MissingEquals", "A9.5:9.75:0.125", "--grid: ", "is not NAME=VALUE"},
         BadSpec{"HiBelowLo", "A=2:1:1", "--grid A: ", "has hi < lo"},

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,9 @@ struct BadRange {
   const char* text;
   const char* detail;
 };
+
+// Names the case in failure messages instead of dumping its bytes.
+void PrintTo(const BadRange& value, std::ostream* os) { *os << value.name; }
 
 class BadRangeTest : public ::testing::TestWithParam<BadRange> {};
 

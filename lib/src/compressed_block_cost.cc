@@ -1,8 +1,12 @@
 #include "compressed_block_cost.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <ceres/problem.h>
 #include <glog/logging.h>
@@ -43,6 +47,36 @@ bool CompressedBlockCost::Evaluate(double const* const* parameters, double* resi
     compressed.topRows(k) = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
   }
   return true;
+}
+
+void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
+                             double* residuals, double* jacobian) {
+  const int k = static_cast<int>(jtj.rows());
+  Eigen::MatrixXd r_factor = Eigen::MatrixXd::Zero(k, k);
+  Eigen::VectorXd c(k);
+  const Eigen::LLT<Eigen::MatrixXd> llt(jtj);
+  if (llt.info() == Eigen::Success) {
+    r_factor = llt.matrixU();
+    c = llt.matrixL().solve(jtr);
+  } else {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jtj);
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();
+    const double cutoff = 1e-14 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
+    c.setZero();
+    for (int i = 0; i < k; ++i) {
+      if (lambda[i] <= cutoff) continue;
+      const double root = std::sqrt(lambda[i]);
+      r_factor.row(i) = root * eigen.eigenvectors().col(i).transpose();
+      c[i] = eigen.eigenvectors().col(i).dot(jtr) / root;
+    }
+  }
+  Eigen::Map<Eigen::VectorXd>(residuals, k) = c;
+  residuals[k] = std::sqrt(std::max(0.0, rtr - c.squaredNorm()));
+  if (jacobian != nullptr) {
+    Eigen::Map<RowMajorMatrix> compressed(jacobian, k + 1, k);
+    compressed.setZero();
+    compressed.topRows(k) = r_factor;
+  }
 }
 
 void AddBlock(ceres::CostFunction* cost, bool compress, double* params, ceres::Problem* problem) {

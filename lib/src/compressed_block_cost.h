@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include <Eigen/Core>
 #include <ceres/cost_function.h>
 
 namespace ceres {
@@ -36,6 +37,16 @@ class CompressedBlockCost final : public ceres::CostFunction {
  private:
   std::unique_ptr<ceres::CostFunction> inner_;
 };
+
+/// The compressed residuals of a block from its normal equations: with
+/// RᵀR = JᵀJ (Cholesky; where JᵀJ is singular, R = Λ^½·Vᵀ from its
+/// eigen-decomposition, zero rows for zero eigenvalues), writes the k + 1
+/// residuals c = (R⁻ᵀ·Jᵀr, √max(0, rᵀr − ‖R⁻ᵀ·Jᵀr‖²)) and, when `jacobian`
+/// is not null, the row-major (k + 1) × k matrix [R; 0]. Cheaper than QR
+/// when the kernel can sum JᵀJ without forming J, at the normal equations'
+/// conditioning (fine for well-scaled few-parameter models).
+void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
+                             double* residuals, double* jacobian);
 
 /// Adds `cost` (one parameter block, `params`) to `problem`, compressed when
 /// `compress` is set and the block has more than k + 1 residuals. Takes

@@ -140,10 +140,6 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> params = options.start.empty() ? info.StartValues() : options.start;
-  summary->initial_chi2 = model.ChiSquare(params.data(), data);
-  if (!std::isfinite(summary->initial_chi2)) {
-    return Status::NumericalFailure("fit: the model is not finite at the start values");
-  }
 
   ceres::Problem problem;
   model.AddResiduals(data, options.residuals, params.data(), &problem);
@@ -158,6 +154,12 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   }
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(SolverOptions(options, problem.NumResidualBlocks()), &problem, &ceres_summary);
+  // Ceres' cost is ½χ².
+  summary->initial_chi2 = 2.0 * ceres_summary.initial_cost;
+  if (!std::isfinite(summary->initial_chi2) || ceres_summary.iterations.empty()) {
+    return Status::NumericalFailure("fit: the model is not finite at the start values (" +
+                                    ceres_summary.message + ")");
+  }
 
   summary->parameters = params;
   summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;

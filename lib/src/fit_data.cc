@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 #include "numbers.h"
 #include "split.h"
@@ -55,6 +56,21 @@ Status ColumnFor(const Dataset& dataset, const VariableInfo& variable, const Col
 }
 
 }  // namespace
+
+void GroupRowsByLoad(FitData* data) {
+  const size_t n = data->y.size();
+  data->load_group.assign(n, 0);
+  data->num_load_groups = n > 0 ? 1 : 0;
+  if (data->load_input < 0) return;
+  std::unordered_map<double, int32_t> groups;
+  for (size_t r = 0; r < n; ++r) {
+    const double load = data->inputs[r * static_cast<size_t>(data->num_inputs) +
+                                     static_cast<size_t>(data->load_input)];
+    const auto inserted = groups.emplace(load, static_cast<int32_t>(groups.size()));
+    data->load_group[r] = inserted.first->second;
+  }
+  data->num_load_groups = static_cast<int32_t>(groups.size());
+}
 
 Status ParseColumnMap(const std::string& spec, const ModelInfo& model, ColumnMap* columns) {
   columns->clear();
@@ -110,6 +126,7 @@ Status MakeFitData(const Dataset& dataset, const ModelInfo& model, const ColumnM
   for (size_t k = 0; k < k_inputs; ++k) {
     if (model.inputs[k].name == "fz") data->load_input = static_cast<int>(k);
   }
+  GroupRowsByLoad(data);
   return Status::Ok();
 }
 

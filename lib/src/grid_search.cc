@@ -146,12 +146,8 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
 
   const FastKernel* kernel = options.use_fast_kernel ? model.fast_kernel() : nullptr;
   if (kernel != nullptr && kernel->SearchGrid(data, resolved, summary->num_threads, summary)) {
-    // The structured search's algebra agrees with the formula to round-off;
-    // report the formula's own χ².
-    for (GridImprovement& step : summary->trace) {
-      step.chi2 = model.ChiSquare(step.parameters.data(), data);
-    }
-    if (!summary->trace.empty()) summary->chi2 = summary->trace.back().chi2;
+    // The structured search's algebra agrees with the formula to about
+    // 1e-12 relative; the best cell's χ² is the formula's own (below).
   } else {
     SearchEveryCell(model, data, resolved, start, summary);
   }
@@ -161,6 +157,8 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
                                     " has a finite chi-square");
   }
   summary->stats = ComputeResidualStats(model, summary->parameters, data);
+  summary->chi2 = summary->stats.chi2;
+  summary->trace.back().chi2 = summary->chi2;
   return Status::Ok();
 }
 

@@ -13,39 +13,41 @@
 
 #include "compressed_block_cost.h"
 #include "grid_cells.h"
+#include "magic_trick_simd.h"
 #include "parallel.h"
 #include "tirefit/magic_trick.h"
 
 namespace tirefit {
 namespace {
 
-using Eigen::ArrayXd;
-
 // The data as columns: |x|, ln|x| (0 where x = 0), a mask that is 0 where
 // x = 0, the weight w and the measurement y.
 struct Columns {
-  ArrayXd abs_x;
-  ArrayXd log_abs_x;
-  ArrayXd nonzero;
-  ArrayXd w;
-  ArrayXd y;
+  std::vector<double> abs_x;
+  std::vector<double> log_abs_x;
+  std::vector<double> nonzero;
+  std::vector<double> w;
+  std::vector<double> y;
 };
 
-std::shared_ptr<const Columns> MakeColumns(const FitData& data, bool load_scaled) {
+// `with_logs`: also ln|x| and the mask, which only the grid needs.
+std::shared_ptr<const Columns> MakeColumns(const FitData& data, bool load_scaled, bool with_logs) {
   auto columns = std::make_shared<Columns>();
-  const int64_t n = data.num_rows();
+  const size_t n = static_cast<size_t>(data.num_rows());
   columns->abs_x.resize(n);
+  columns->w.resize(n);
+  columns->y = data.y;
+  for (size_t r = 0; r < n; ++r) {
+    const double* in = data.row_inputs(static_cast<int64_t>(r));
+    columns->abs_x[r] = std::abs(in[0]);
+    columns->w[r] = load_scaled ? in[0] * in[MagicTrick::kLoad] : in[0];
+  }
+  if (!with_logs) return columns;
   columns->log_abs_x.resize(n);
   columns->nonzero.resize(n);
-  columns->w.resize(n);
-  columns->y = Eigen::Map<const ArrayXd>(data.y.data(), n);
-  for (int64_t r = 0; r < n; ++r) {
-    const double* in = data.row_inputs(r);
-    const double x = in[0];
-    columns->abs_x[r] = std::abs(x);
-    columns->nonzero[r] = x != 0.0 ? 1.0 : 0.0;
-    columns->log_abs_x[r] = x != 0.0 ? std::log(std::abs(x)) : 0.0;
-    columns->w[r] = load_scaled ? x * in[MagicTrick::kLoad] : x;
+  for (size_t r = 0; r < n; ++r) {
+    columns->nonzero[r] = columns->abs_x[r] != 0.0 ? 1.0 : 0.0;
+    columns->log_abs_x[r] = columns->abs_x[r] != 0.0 ? std::log(columns->abs_x[r]) : 0.0;
   }
   return columns;
 }
@@ -53,42 +55,58 @@ std::shared_ptr<const Columns> MakeColumns(const FitData& data, bool load_scaled
 // |A|^P, with 0^P = 0 as AbsPow has it.
 double AbsPowOf(double a, double p) { return a == 0.0 ? 0.0 : std::pow(std::abs(a), p); }
 
-// Residuals and analytic Jacobian of rows [begin, begin + n).
+// Rows [begin, begin + n) as n residuals with their analytic Jacobian.
 class BlockCost final : public ceres::CostFunction {
  public:
   BlockCost(std::shared_ptr<const Columns> columns, int64_t begin, int n)
-      : columns_(std::move(columns)), begin_(begin) {
+      : columns_(std::move(columns)), begin_(static_cast<size_t>(begin)) {
     set_num_residuals(n);
     mutable_parameter_block_sizes()->push_back(3);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const double a = parameters[0][MagicTrick::kA];
-    const double b = parameters[0][MagicTrick::kB];
-    const double p = parameters[0][MagicTrick::kP];
-    const int n = num_residuals();
-    // ln|A·x| straight from the product: ln|A| + ln|x| would lose the digits
-    // of ∂r/∂P where |A·x| ≈ 1.
-    const ArrayXd u = std::abs(a) * columns_->abs_x.segment(begin_, n);
-    const ArrayXd log_u = (u > 0.0).select(u.log(), 0.0);
-    const ArrayXd t = (u > 0.0).select((p * log_u).exp(), 0.0);
-    const ArrayXd inverse_d = 1.0 / (1.0 + t);
-    const ArrayXd g = columns_->w.segment(begin_, n) * inverse_d;
-    Eigen::Map<ArrayXd>(residuals, n) = columns_->y.segment(begin_, n) - b * g;
-    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> jacobian(jacobians[0], n,
-                                                                                  3);
-    const ArrayXd bgt_over_d = b * g * t * inverse_d;
-    jacobian.col(MagicTrick::kA) = (a == 0.0 ? 0.0 : p / a) * bgt_over_d.matrix();
-    jacobian.col(MagicTrick::kB) = -g.matrix();
-    jacobian.col(MagicTrick::kP) = (bgt_over_d * log_u).matrix();
+    const double* params = parameters[0];
+    MagicTrickResiduals(columns_->abs_x.data() + begin_, columns_->w.data() + begin_,
+                        columns_->y.data() + begin_, num_residuals(), params[MagicTrick::kA],
+                        params[MagicTrick::kB], params[MagicTrick::kP], residuals,
+                        jacobians != nullptr ? jacobians[0] : nullptr);
     return true;
   }
 
  private:
   std::shared_ptr<const Columns> columns_;
-  int64_t begin_;
+  size_t begin_;
+};
+
+// Rows [begin, begin + n) compressed to 4 residuals (see
+// compressed_block_cost.h), from normal equations summed without forming J.
+class NormalEquationsBlockCost final : public ceres::CostFunction {
+ public:
+  NormalEquationsBlockCost(std::shared_ptr<const Columns> columns, int64_t begin, int n)
+      : columns_(std::move(columns)), begin_(static_cast<size_t>(begin)), n_(n) {
+    set_num_residuals(4);
+    mutable_parameter_block_sizes()->push_back(3);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* params = parameters[0];
+    const NormalEquations sums = MagicTrickNormalEquations(
+        columns_->abs_x.data() + begin_, columns_->w.data() + begin_, columns_->y.data() + begin_,
+        n_, params[MagicTrick::kA], params[MagicTrick::kB], params[MagicTrick::kP]);
+    Eigen::Matrix3d jtj;
+    jtj << sums.jtj[0], sums.jtj[1], sums.jtj[2], sums.jtj[1], sums.jtj[3], sums.jtj[4],
+        sums.jtj[2], sums.jtj[4], sums.jtj[5];
+    CompressNormalEquations(jtj, Eigen::Vector3d(sums.jtr[0], sums.jtr[1], sums.jtr[2]),
+                            sums.rtr, residuals, jacobians != nullptr ? jacobians[0] : nullptr);
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const Columns> columns_;
+  size_t begin_;
+  int n_;
 };
 
 // Rows per chunk in the grid's passes: the chunk's columns stay in L1/L2.
@@ -115,31 +133,82 @@ GridValues ValuesOf(const GridSearchOptions& options) {
   return grid;
 }
 
-// Adds Σ y·g and Σ g² over rows [begin, end) for every (A, P) pair into
-// `sums` (pair a·nP + p at 2·pair, 2·pair + 1).
-void AccumulatePairs(const Columns& columns, const GridValues& grid, int64_t begin, int64_t end,
-                     std::vector<double>* sums) {
+// Per (A, P) pair a·nP + p, the projection of B: after the first pass
+// (sums) entries hold (Syg, Sgg); FinishProjection turns them into (B*, Sgg);
+// the second pass adds χ²(B*) into `minimum`.
+struct PairTable {
+  std::vector<double> entries;  // two per pair
+  std::vector<double> minimum;  // χ²(B*) per pair
+};
+
+// Runs `visit(pair, a_pow, abs_x_pow, chunk_begin, n)` for every chunk of rows
+// in [begin, end) and every (A, P) pair, with |x|^P computed once per chunk
+// and P.
+template <typename Visit>
+void ForEachPairAndChunk(const Columns& columns, const GridValues& grid, int64_t begin,
+                         int64_t end, const Visit& visit) {
   const std::vector<double>& a_values = grid.values[MagicTrick::kA];
   const std::vector<double>& p_values = grid.values[MagicTrick::kP];
-  const size_t n_p = p_values.size();
-  ArrayXd abs_x_pow(kGridChunk);
+  std::vector<double> abs_x_pow(kGridChunk);
   for (int64_t chunk = begin; chunk < end; chunk += kGridChunk) {
-    const int64_t n = std::min(kGridChunk, end - chunk);
-    const auto w = columns.w.segment(chunk, n);
-    const auto y = columns.y.segment(chunk, n);
-    for (size_t ip = 0; ip < n_p; ++ip) {
-      const double p = p_values[ip];
-      abs_x_pow.head(n) =
-          columns.nonzero.segment(chunk, n) * (p * columns.log_abs_x.segment(chunk, n)).exp();
+    const int n = static_cast<int>(std::min(kGridChunk, end - chunk));
+    const size_t at = static_cast<size_t>(chunk);
+    for (size_t ip = 0; ip < p_values.size(); ++ip) {
+      AbsPowColumn(columns.log_abs_x.data() + at, columns.nonzero.data() + at, n, p_values[ip],
+                   abs_x_pow.data());
       for (size_t ia = 0; ia < a_values.size(); ++ia) {
-        const double a_pow = AbsPowOf(a_values[ia], p);
-        const auto g = w / (1.0 + a_pow * abs_x_pow.head(n));
-        double* pair = sums->data() + 2 * (ia * n_p + ip);
-        pair[0] += (y * g).sum();
-        pair[1] += g.square().sum();
+        visit(ia * p_values.size() + ip, AbsPowOf(a_values[ia], p_values[ip]), abs_x_pow.data(),
+              at, n);
       }
     }
   }
+}
+
+// The pair table over all rows, the rows split over the threads; partial
+// sums are added in thread order.
+PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_threads) {
+  const size_t pairs = grid.values[MagicTrick::kA].size() * grid.values[MagicTrick::kP].size();
+  const int64_t n_rows = static_cast<int64_t>(columns.y.size());
+  // Threads need a few dozen rows each to be worth starting.
+  const int threads =
+      static_cast<int>(std::min<int64_t>(num_threads, std::max<int64_t>(1, n_rows / 64)));
+  std::vector<std::vector<double>> partial(static_cast<size_t>(threads));
+  auto add_partials = [&](std::vector<double>* total) {
+    total->assign(partial[0].size(), 0.0);
+    for (const std::vector<double>& part : partial) {
+      for (size_t i = 0; i < part.size(); ++i) (*total)[i] += part[i];
+    }
+  };
+  PairTable table;
+  ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
+    std::vector<double>& sums = partial[static_cast<size_t>(t)];
+    sums.assign(2 * pairs, 0.0);
+    ForEachPairAndChunk(columns, grid, begin, end,
+                        [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
+                          double syg = 0.0, sgg = 0.0;
+                          ProjectionSums(abs_x_pow, columns.w.data() + at, columns.y.data() + at,
+                                         n, a_pow, &syg, &sgg);
+                          sums[2 * pair] += syg;
+                          sums[2 * pair + 1] += sgg;
+                        });
+  });
+  add_partials(&table.entries);
+  for (size_t pair = 0; pair < pairs; ++pair) {  // (Syg, Sgg) -> (B*, Sgg)
+    const double sgg = table.entries[2 * pair + 1];
+    table.entries[2 * pair] = sgg > 0.0 ? table.entries[2 * pair] / sgg : 0.0;
+  }
+  ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
+    std::vector<double>& sums = partial[static_cast<size_t>(t)];
+    sums.assign(pairs, 0.0);
+    ForEachPairAndChunk(columns, grid, begin, end,
+                        [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
+                          sums[pair] += ProjectedResidualSum(abs_x_pow, columns.w.data() + at,
+                                                             columns.y.data() + at, n, a_pow,
+                                                             table.entries[2 * pair]);
+                        });
+  });
+  add_partials(&table.minimum);
+  return table;
 }
 
 // A running best over cells in loop order, with the improvements it made.
@@ -150,9 +219,8 @@ struct Scan {
 };
 
 // χ² of cells [first, last) from the pair table, in loop order.
-void ScanCells(const GridSearchOptions& options, const GridValues& grid,
-               const std::vector<double>& sums, double syy, int64_t first, int64_t last,
-               Scan* scan) {
+void ScanCells(const GridSearchOptions& options, const GridValues& grid, const PairTable& table,
+               int64_t first, int64_t last, Scan* scan) {
   const size_t n_axes = options.axes.size();
   std::vector<int64_t> size(n_axes), index(n_axes);
   std::vector<int> parameter(n_axes);
@@ -170,9 +238,9 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid,
   const int64_t n_p = static_cast<int64_t>(grid.values[MagicTrick::kP].size());
   const std::vector<double>& b_values = grid.values[MagicTrick::kB];
   for (int64_t cell = first; cell < last; ++cell) {
-    const double* pair = sums.data() + 2 * (at[MagicTrick::kA] * n_p + at[MagicTrick::kP]);
-    const double b = b_values[static_cast<size_t>(at[MagicTrick::kB])];
-    const double chi2 = syy - 2.0 * b * pair[0] + b * b * pair[1];
+    const size_t pair = static_cast<size_t>(at[MagicTrick::kA] * n_p + at[MagicTrick::kP]);
+    const double offset = b_values[static_cast<size_t>(at[MagicTrick::kB])] - table.entries[2 * pair];
+    const double chi2 = table.minimum[pair] + table.entries[2 * pair + 1] * offset * offset;
     if (!std::isfinite(chi2)) {
       ++scan->non_finite;
     } else if (chi2 < scan->best) {
@@ -195,11 +263,16 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid,
 void MagicTrickKernel::AddResiduals(const FitData& data, const ResidualOptions& options,
                                     double* params, ceres::Problem* problem) const {
   CHECK_GT(options.rows_per_block, 0);
-  const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_);
+  const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_, false);
   for (int64_t begin = 0; begin < data.num_rows(); begin += options.rows_per_block) {
     const int n =
         static_cast<int>(std::min<int64_t>(options.rows_per_block, data.num_rows() - begin));
-    AddBlock(new BlockCost(columns, begin, n), options.compress_blocks, params, problem);
+    // A block of 4 rows or fewer gains nothing from compression.
+    ceres::CostFunction* cost = options.compress_blocks && n > 4
+                                    ? static_cast<ceres::CostFunction*>(
+                                          new NormalEquationsBlockCost(columns, begin, n))
+                                    : new BlockCost(columns, begin, n);
+    problem->AddResidualBlock(cost, nullptr, params);
   }
 }
 
@@ -209,22 +282,8 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
   const int64_t pairs = static_cast<int64_t>(grid.values[MagicTrick::kA].size() *
                                              grid.values[MagicTrick::kP].size());
   if (pairs > kMaxGridPairs) return false;
-  const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_);
-  const double syy = columns->y.square().sum();
-
-  // Row-parallel pass: each thread sums its rows for every pair.
-  const int64_t n_rows = data.num_rows();
-  // Threads need a few dozen rows each to be worth starting.
-  const int row_threads =
-      static_cast<int>(std::min<int64_t>(num_threads, std::max<int64_t>(1, n_rows / 64)));
-  std::vector<std::vector<double>> partial(static_cast<size_t>(row_threads),
-                                           std::vector<double>(static_cast<size_t>(2 * pairs)));
-  ParallelFor(row_threads, n_rows, [&](int t, int64_t begin, int64_t end) {
-    AccumulatePairs(*columns, grid, begin, end, &partial[static_cast<size_t>(t)]);
-  });
-  for (size_t t = 1; t < partial.size(); ++t) {
-    for (size_t i = 0; i < partial[0].size(); ++i) partial[0][i] += partial[t][i];
-  }
+  const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_, true);
+  const PairTable table = ProjectPairs(*columns, grid, num_threads);
 
   // Cell-parallel scan; each thread's improvements are filtered against the
   // running best of the cells before its range, which keeps exactly the
@@ -233,7 +292,7 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
   for (const GridAxis& axis : options.axes) cells *= axis.range.size();
   std::vector<Scan> scans(static_cast<size_t>(std::min<int64_t>(num_threads, cells)));
   ParallelFor(static_cast<int>(scans.size()), cells, [&](int t, int64_t begin, int64_t end) {
-    ScanCells(options, grid, partial[0], syy, begin, end, &scans[static_cast<size_t>(t)]);
+    ScanCells(options, grid, table, begin, end, &scans[static_cast<size_t>(t)]);
   });
   const GridCells decode(options, {grid.values[0][0], grid.values[1][0], grid.values[2][0]});
   double best = std::numeric_limits<double>::infinity();

@@ -6,7 +6,7 @@
 namespace tirefit {
 
 /// The Magic Trick, F = B·w / (1 + |A·x|^P) with w = x·Fz (load-scaled) or
-/// w = x (unscaled), evaluated over columns with Eigen's vectorised exp/log.
+/// w = x (unscaled), evaluated over columns in SIMD loops (magic_trick_simd.h).
 ///
 /// Derivatives of r = y − F, with t = |A·x|^P and D = 1 + t, g = w/D:
 ///     ∂r/∂A = B·g·P·t / (A·D)        (0 where A·x = 0)
@@ -14,9 +14,11 @@ namespace tirefit {
 ///     ∂r/∂P = B·g·t·ln|A·x| / D      (0 where A·x = 0)
 ///
 /// The grid search projects out B, in which F is linear: for fixed (A, P),
-///     χ²(B) = Syy − 2·B·Syg + B²·Sgg,  Syg = Σ y·g, Sgg = Σ g², Syy = Σ y²,
-/// so every B of an axis costs O(1) once (A, P) has cost one pass over the
-/// data; and |A·x|^P = |A|^P·|x|^P, so |x|^P is computed once per P.
+///     χ²(B) = χ²(B*) + Sgg·(B − B*)²,  B* = Syg/Sgg, Syg = Σ y·g, Sgg = Σ g²,
+/// so every B of an axis costs O(1) once (A, P) has cost two passes over the
+/// data (the sums, then χ²(B*) = Σ (y − B*·g)², which keeps the digits that
+/// Syy − 2·B·Syg + B²·Sgg would cancel); and |A·x|^P = |A|^P·|x|^P, so |x|^P
+/// is computed once per P and chunk of rows.
 class MagicTrickKernel final : public FastKernel {
  public:
   explicit MagicTrickKernel(bool load_scaled) : load_scaled_(load_scaled) {}

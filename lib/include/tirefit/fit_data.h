@@ -22,9 +22,13 @@ struct FitData {
   int num_inputs = 0;
   std::vector<double> inputs;
   std::vector<double> y;
-  /// Index of the load input, or -1 when the model has none (used to group
-  /// rows by load when judging the error near the force peak).
+  /// Index of the load input, or -1 when the model has none.
   int load_input = -1;
+  /// Rows grouped by load (all in group 0 without a load input): group of
+  /// row r, and the number of groups. Used to judge the error near each
+  /// load's force peak.
+  std::vector<int32_t> load_group;
+  int32_t num_load_groups = 0;
 
   int64_t num_rows() const { return static_cast<int64_t>(y.size()); }
   const double* row_inputs(int64_t r) const { return inputs.data() + r * num_inputs; }
@@ -37,6 +41,10 @@ struct FitData {
 /// first input) must take at least two distinct values.
 Status MakeFitData(const Dataset& dataset, const ModelInfo& model, const ColumnMap& columns,
                    FitData* data);
+
+/// Fills data->load_group and num_load_groups from the load input (for
+/// FitData built by hand; MakeFitData does it).
+void GroupRowsByLoad(FitData* data);
 
 /// Parses "VAR:COLUMN,VAR:COLUMN" (the --columns flag) into `columns`,
 /// checking the variable names against `model`.

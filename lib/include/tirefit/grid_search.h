@@ -52,7 +52,9 @@ struct GridSearchSummary {
   double seconds = 0.0;
   int num_threads = 0;
   /// Each new best in loop order (strictly lower χ²; the first cell always
-  /// starts it) - the lines Beckman's `run` prints.
+  /// starts it) - the lines Beckman's `run` prints. The last is the best
+  /// cell, with the formula's χ²; the structured search computes the others
+  /// by its own algebra, which agrees with the formula to about 1e-12.
   std::vector<GridImprovement> trace;
 
   std::string BriefReport() const;

@@ -1,0 +1,133 @@
+// Compiled with -fopenmp-simd -fno-math-errno (see lib/CMakeLists.txt).
+//
+// GCC vectorises a loop that calls exp or log only when it knows a vector
+// variant exists; glibc's libmvec provides them (_ZGVbN2v_exp for SSE2,
+// _ZGVdN4v_exp for AVX2, ...), and math.h announces them only under
+// -ffast-math. Rather than relax IEEE semantics, the declarations below
+// announce the same variants with the "simd" attribute; the library links
+// libmvec. Each loop is cloned for AVX2 and the baseline ISA and the loader
+// picks the clone the CPU supports. exp and log are called on every lane
+// (log(1) = 0 stands in where x = 0, and a mask zeroes t there): a call
+// under a condition would not be vectorised. libmvec's exp and log are accurate to
+// 4 ulp; tests hold these loops to the scalar formula.
+
+#include "magic_trick_simd.h"
+
+#include <cmath>
+
+extern "C" {
+__attribute__((simd("notinbranch"))) double exp(double) noexcept;
+__attribute__((simd("notinbranch"))) double log(double) noexcept;
+}
+
+#define TIREFIT_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+
+namespace tirefit {
+
+TIREFIT_SIMD_CLONES
+void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, int n, double a,
+                         double b, double p, double* r, double* jacobian) {
+  const double abs_a = std::fabs(a);
+  const double p_over_a = a != 0.0 ? p / a : 0.0;
+  if (jacobian == nullptr) {
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double u = abs_a * abs_x[i];
+      const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log(u > 0.0 ? u : 1.0));
+      r[i] = y[i] - b * w[i] / (1.0 + t);
+    }
+    return;
+  }
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double u = abs_a * abs_x[i];
+    // ln|A·x| from the product itself: ln|A| + ln|x| would cancel where
+    // |A·x| ≈ 1 and lose the digits of ∂r/∂P.
+    const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
+    const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
+    const double inverse_d = 1.0 / (1.0 + t);
+    const double g = w[i] * inverse_d;
+    const double bgt_over_d = b * g * t * inverse_d;
+    r[i] = y[i] - b * g;
+    jacobian[3 * i] = p_over_a * bgt_over_d;
+    jacobian[3 * i + 1] = -g;
+    jacobian[3 * i + 2] = bgt_over_d * log_u;
+  }
+}
+
+TIREFIT_SIMD_CLONES
+NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, const double* y,
+                                          int n, double a, double b, double p) {
+  const double abs_a = std::fabs(a);
+  const double p_over_a = a != 0.0 ? p / a : 0.0;
+  double aa = 0, ab = 0, ap = 0, bb = 0, bp = 0, pp = 0, ar = 0, br = 0, pr = 0, rr = 0;
+#pragma omp simd reduction(+ : aa, ab, ap, bb, bp, pp, ar, br, pr, rr)
+  for (int i = 0; i < n; ++i) {
+    const double u = abs_a * abs_x[i];
+    const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
+    const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
+    const double inverse_d = 1.0 / (1.0 + t);
+    const double g = w[i] * inverse_d;
+    const double r = y[i] - b * g;
+    const double bgt_over_d = b * g * t * inverse_d;
+    const double ja = p_over_a * bgt_over_d;
+    const double jb = -g;
+    const double jp = bgt_over_d * log_u;
+    aa += ja * ja;
+    ab += ja * jb;
+    ap += ja * jp;
+    bb += jb * jb;
+    bp += jb * jp;
+    pp += jp * jp;
+    ar += ja * r;
+    br += jb * r;
+    pr += jp * r;
+    rr += r * r;
+  }
+  NormalEquations out;
+  out.jtj[0] = aa;
+  out.jtj[1] = ab;
+  out.jtj[2] = ap;
+  out.jtj[3] = bb;
+  out.jtj[4] = bp;
+  out.jtj[5] = pp;
+  out.jtr[0] = ar;
+  out.jtr[1] = br;
+  out.jtr[2] = pr;
+  out.rtr = rr;
+  return out;
+}
+
+TIREFIT_SIMD_CLONES
+void AbsPowColumn(const double* log_abs_x, const double* nonzero, int n, double p, double* out) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) out[i] = nonzero[i] * exp(p * log_abs_x[i]);
+}
+
+TIREFIT_SIMD_CLONES
+void ProjectionSums(const double* abs_x_pow, const double* w, const double* y, int n,
+                    double a_pow, double* syg, double* sgg) {
+  double yg = 0.0, gg = 0.0;
+#pragma omp simd reduction(+ : yg, gg)
+  for (int i = 0; i < n; ++i) {
+    const double g = w[i] / (1.0 + a_pow * abs_x_pow[i]);
+    yg += y[i] * g;
+    gg += g * g;
+  }
+  *syg = yg;
+  *sgg = gg;
+}
+
+TIREFIT_SIMD_CLONES
+double ProjectedResidualSum(const double* abs_x_pow, const double* w, const double* y, int n,
+                            double a_pow, double b) {
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int i = 0; i < n; ++i) {
+    const double r = y[i] - b * w[i] / (1.0 + a_pow * abs_x_pow[i]);
+    sum += r * r;
+  }
+  return sum;
+}
+
+}  // namespace tirefit
