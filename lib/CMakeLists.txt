@@ -23,6 +23,12 @@ add_library(tirefit
   src/version.cc
 )
 add_library(tirefit::tirefit ALIAS tirefit)
+# fast_float (Debian: libfast-float-dev) is header-only and used privately.
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h)
+if(NOT FAST_FLOAT_INCLUDE_DIR)
+  message(FATAL_ERROR "fast_float not found: install libfast-float-dev (tools/setup.sh)")
+endif()
+target_include_directories(tirefit PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
 target_include_directories(tirefit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

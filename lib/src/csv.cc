@@ -10,6 +10,7 @@
 
 #include "tirefit/file_io.h"
 #include "numbers.h"
+#include "parallel.h"
 
 namespace tirefit {
 namespace {
@@ -48,26 +49,26 @@ struct Field {
 // names "source:line:column".
 class CsvScanner {
  public:
-  CsvScanner(const std::string& text, const std::string& source)
-      : text_(text), source_(source) {
-    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // UTF-8 BOM
-    line_begin_ = pos_;
-  }
+  // Scans text[begin, end), whose first line is line `line` of the file.
+  CsvScanner(const std::string& text, const std::string& source, size_t begin, size_t end,
+             int64_t line)
+      : text_(text), source_(source), end_(end), pos_(begin), line_begin_(begin), line_(line) {}
 
   int64_t line() const { return line_; }
   // 1-based column of the current position.
   int64_t column() const { return Column(pos_); }
-  bool AtEnd() const { return pos_ >= text_.size(); }
+  bool AtEnd() const { return pos_ >= end_; }
   // True when the rest of the text is only line ends and blanks.
   bool RestIsBlank() const {
-    return std::all_of(text_.begin() + static_cast<std::ptrdiff_t>(pos_), text_.end(),
+    return std::all_of(text_.begin() + static_cast<std::ptrdiff_t>(pos_),
+                       text_.begin() + static_cast<std::ptrdiff_t>(end_),
                        [](char c) { return IsBlank(c) || IsLineEnd(c); });
   }
   // True when the current line holds nothing but blanks.
   bool LineIsBlank() const {
     size_t p = pos_;
-    while (p < text_.size() && IsBlank(text_[p])) ++p;
-    return p >= text_.size() || IsLineEnd(text_[p]);
+    while (p < end_ && IsBlank(text_[p])) ++p;
+    return p >= end_ || IsLineEnd(text_[p]);
   }
 
   Status Error(int64_t column, const std::string& what) const {
@@ -78,14 +79,14 @@ class CsvScanner {
   // Reads the next field of the current line into `field`. Sets `*last` when
   // the field is the line's last; the position then stays on that line.
   Status NextField(Field* field, bool* last) {
-    while (pos_ < text_.size() && IsBlank(text_[pos_])) ++pos_;
+    while (pos_ < end_ && IsBlank(text_[pos_])) ++pos_;
     field->column = static_cast<int64_t>(pos_ - line_begin_) + 1;
-    if (pos_ < text_.size() && text_[pos_] == '"') {
+    if (pos_ < end_ && text_[pos_] == '"') {
       Status status = ReadQuoted(field);
       if (!status.ok()) return status;
     } else {
       const size_t begin = pos_;
-      while (pos_ < text_.size() && text_[pos_] != ',' && !IsLineEnd(text_[pos_])) {
+      while (pos_ < end_ && text_[pos_] != ',' && !IsLineEnd(text_[pos_])) {
         if (IsControl(static_cast<unsigned char>(text_[pos_]))) {
           return ControlByteError(pos_);
         }
@@ -101,9 +102,25 @@ class CsvScanner {
     return EndField(last);
   }
 
-  // Rough number of lines, for reserving memory.
-  size_t CountLines() const {
-    return static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1;
+  size_t position() const { return pos_; }
+
+  // The common data cell: an unquoted plain number, perhaps with blanks
+  // around it, ending at a comma or the line end, read in one pass. Returns
+  // false without moving for anything else; the caller then takes
+  // NextField, which names what is wrong.
+  bool TryNumberCell(double* value, bool* last) {
+    size_t p = pos_;
+    while (p < end_ && IsBlank(text_[p])) ++p;
+    const char* begin = text_.data() + p;
+    const char* stop = PlainNumberEnd(begin, text_.data() + end_);
+    if (stop == begin) return false;
+    size_t q = static_cast<size_t>(stop - text_.data());
+    while (q < end_ && IsBlank(text_[q])) ++q;
+    if (q < end_ && text_[q] != ',' && !IsLineEnd(text_[q])) return false;
+    if (ConvertPlainNumber(begin, stop, value) != NumberError::kNone) return false;
+    pos_ = q;
+    EndField(last);
+    return true;
   }
 
  private:
@@ -120,13 +137,13 @@ class CsvScanner {
     const size_t open = pos_++;
     field->unquoted.clear();
     while (true) {
-      if (pos_ >= text_.size()) return Error(Column(open), "unterminated quoted cell");
+      if (pos_ >= end_) return Error(Column(open), "unterminated quoted cell");
       const char c = text_[pos_];
       if (IsLineEnd(c)) return Error(Column(open), "line break inside a quoted cell");
       if (IsControl(static_cast<unsigned char>(c))) return ControlByteError(pos_);
       ++pos_;
       if (c == '"') {
-        if (pos_ < text_.size() && text_[pos_] == '"') {
+        if (pos_ < end_ && text_[pos_] == '"') {
           field->unquoted += '"';
           ++pos_;
           continue;
@@ -135,8 +152,8 @@ class CsvScanner {
       }
       field->unquoted += c;
     }
-    while (pos_ < text_.size() && IsBlank(text_[pos_])) ++pos_;
-    if (pos_ < text_.size() && text_[pos_] != ',' && !IsLineEnd(text_[pos_])) {
+    while (pos_ < end_ && IsBlank(text_[pos_])) ++pos_;
+    if (pos_ < end_ && text_[pos_] != ',' && !IsLineEnd(text_[pos_])) {
       return Error(Column(pos_), "text after a closing quote");
     }
     field->text = field->unquoted;
@@ -144,28 +161,24 @@ class CsvScanner {
   }
 
   Status EndField(bool* last) {
-    if (pos_ < text_.size() && text_[pos_] == ',') {
-      ++pos_;
-      *last = false;
-      return Status::Ok();
-    }
-    *last = true;  // the caller ends the line with NextLine()
+    *last = !(pos_ < end_ && text_[pos_] == ',');  // the caller ends a line with NextLine()
+    if (!*last) ++pos_;
     return Status::Ok();
   }
 
  public:
   // Moves to the start of the next line.
   void NextLine() {
-    while (pos_ < text_.size() && !IsLineEnd(text_[pos_])) ++pos_;
+    while (pos_ < end_ && !IsLineEnd(text_[pos_])) ++pos_;
     EndLine();
   }
 
  private:
   void EndLine() {
-    if (pos_ < text_.size() && text_[pos_] == '\r') {
+    if (pos_ < end_ && text_[pos_] == '\r') {
       ++pos_;
-      if (pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
-    } else if (pos_ < text_.size() && text_[pos_] == '\n') {
+      if (pos_ < end_ && text_[pos_] == '\n') ++pos_;
+    } else if (pos_ < end_ && text_[pos_] == '\n') {
       ++pos_;
     }
     ++line_;
@@ -174,9 +187,10 @@ class CsvScanner {
 
   const std::string& text_;
   const std::string& source_;
-  size_t pos_ = 0;
-  size_t line_begin_ = 0;
-  int64_t line_ = 1;
+  size_t end_;
+  size_t pos_;
+  size_t line_begin_;
+  int64_t line_;
 };
 
 // Parses one numeric cell; `what` names the column for messages.
@@ -184,18 +198,19 @@ Status ParseNumber(const CsvScanner& scanner, const Field& field, const std::str
                    double* value) {
   const char* begin = field.text.data();
   const char* end = begin + field.text.size();
-  const std::string where = "column '" + name + "': ";
-  if (begin == end) return scanner.Error(field.column, where + "empty cell");
+  if (begin == end) return scanner.Error(field.column, "column '" + name + "': empty cell");
   switch (ParsePlainNumber(begin, end, value)) {
     case NumberError::kNone:
       return Status::Ok();
     case NumberError::kOutOfRange:
-      return scanner.Error(field.column,
-                           where + "number out of the range of a double: " + Quote(field.text));
+      return scanner.Error(field.column, "column '" + name +
+                                             "': number out of the range of a double: " +
+                                             Quote(field.text));
     case NumberError::kNotPlain:
       break;
   }
-  return scanner.Error(field.column, where + "not a plain decimal number: " + Quote(field.text));
+  return scanner.Error(field.column,
+                       "column '" + name + "': not a plain decimal number: " + Quote(field.text));
 }
 
 Status ReadHeader(CsvScanner* scanner, std::vector<std::string>* names) {
@@ -236,9 +251,13 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
                                                    " cells, found " + std::to_string(j) +
                                                    " (ragged or truncated row)");
     }
+    double value = 0.0;
+    if (scanner->TryNumberCell(&value, &last)) {
+      (*columns)[j].push_back(value);
+      continue;
+    }
     Status status = scanner->NextField(&field, &last);
     if (!status.ok()) return status;
-    double value = 0.0;
     status = ParseNumber(*scanner, field, names[j], &value);
     if (!status.ok()) {
       // Only a non-number can be a repeated header: a column may be named "1".
@@ -257,32 +276,107 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
   return Status::Ok();
 }
 
+// What one slice of the data lines held.
+struct Slice {
+  Status status;
+  std::vector<std::vector<double>> columns;
+  bool has_content = false;     // a line that is not blank
+  int64_t trailing_blank = -1;  // first line of the blank lines that end it
+};
+
+// Reads the data rows of text[begin, end), whose first line is `line`.
+Slice ReadSlice(const std::string& text, const std::string& source, size_t begin, size_t end,
+                int64_t line, const std::vector<std::string>& names, size_t expected_rows) {
+  Slice slice;
+  slice.columns.resize(names.size());
+  for (auto& column : slice.columns) column.reserve(expected_rows);
+  CsvScanner scanner(text, source, begin, end, line);
+  while (!scanner.AtEnd()) {
+    if (scanner.LineIsBlank()) {
+      if (slice.trailing_blank < 0) slice.trailing_blank = scanner.line();
+      scanner.NextLine();
+      continue;
+    }
+    if (slice.trailing_blank >= 0) {
+      slice.status = CsvScanner(text, source, 0, 0, slice.trailing_blank)
+                         .Error(1, "blank line between data rows");
+      return slice;
+    }
+    slice.has_content = true;
+    slice.status = ReadRow(&scanner, names, &slice.columns);
+    if (!slice.status.ok()) return slice;
+  }
+  return slice;
+}
+
+// Line ends in text[begin, end): LF, CRLF and a lone CR each count once.
+int64_t CountLineEnds(const std::string& text, size_t begin, size_t end) {
+  int64_t count = 0;
+  for (size_t i = begin; i < end; ++i) {
+    count += text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'));
+  }
+  return count;
+}
+
+// Below this many bytes of data a single thread reads faster than two.
+constexpr size_t kMinBytesPerSlice = 1 << 20;
+
 }  // namespace
 
 Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset) {
-  CsvScanner scanner(text, source);
-  if (scanner.RestIsBlank()) return Status::InvalidInput(source + ":1:1: file is empty");
+  const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 BOM
+  CsvScanner header(text, source, start, text.size(), 1);
+  if (header.RestIsBlank()) return Status::InvalidInput(source + ":1:1: file is empty");
   std::vector<std::string> names;
-  Status status = ReadHeader(&scanner, &names);
+  Status status = ReadHeader(&header, &names);
   if (!status.ok()) return status;
 
-  std::vector<std::vector<double>> columns(names.size());
-  const size_t expected_rows = scanner.CountLines();
-  for (auto& column : columns) column.reserve(expected_rows);
-  while (!scanner.AtEnd()) {
-    if (scanner.LineIsBlank()) {
-      if (scanner.RestIsBlank()) break;
-      return scanner.Error(1, "blank line between data rows");
+  // The data lines are cut into slices at line feeds and read in parallel;
+  // the first error in file order wins, so the result is the same as one
+  // pass from the top.
+  const size_t data_begin = header.position();
+  const size_t bytes = text.size() - data_begin;
+  const int threads = static_cast<int>(
+      std::max<size_t>(1, std::min<size_t>(ResolveThreadCount(0), bytes / kMinBytesPerSlice)));
+  std::vector<size_t> cuts = {data_begin};
+  for (int t = 1; t < threads; ++t) {
+    const size_t newline = text.find('\n', data_begin + bytes * static_cast<size_t>(t) / threads);
+    cuts.push_back(newline == std::string::npos ? text.size() : std::max(cuts.back(), newline + 1));
+  }
+  cuts.push_back(text.size());
+  std::vector<int64_t> first_lines = {header.line()};
+  for (int t = 1; t < threads; ++t) {
+    first_lines.push_back(first_lines.back() + CountLineEnds(text, cuts[t - 1], cuts[t]));
+  }
+  // A row is at least "0,0,...\n": two bytes a column.
+  const size_t expected_rows = bytes / threads / (2 * names.size()) + 1;
+  std::vector<Slice> slices(static_cast<size_t>(threads));
+  ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
+    slices[static_cast<size_t>(t)] =
+        ReadSlice(text, source, cuts[t], cuts[t + 1], first_lines[t], names,
+                  std::min(expected_rows, (cuts[t + 1] - cuts[t]) / (2 * names.size()) + 1));
+  });
+  int64_t pending_blank = -1;
+  size_t rows = 0;
+  for (const Slice& slice : slices) {
+    if (pending_blank >= 0 && slice.has_content) {
+      return CsvScanner(text, source, 0, 0, pending_blank).Error(1, "blank line between data rows");
     }
-    status = ReadRow(&scanner, names, &columns);
-    if (!status.ok()) return status;
+    if (!slice.status.ok()) return slice.status;
+    if (slice.has_content || pending_blank < 0) {
+      pending_blank = slice.trailing_blank;
+    }
+    rows += slice.columns[0].size();
   }
-  if (columns[0].empty()) {
-    return Status::InvalidInput(source + ":2:1: no data rows after the header");
-  }
+  if (rows == 0) return Status::InvalidInput(source + ":2:1: no data rows after the header");
   *dataset = Dataset(source, 2);
   for (size_t j = 0; j < names.size(); ++j) {
-    dataset->AddColumn(names[j], std::move(columns[j]));
+    std::vector<double> column = std::move(slices[0].columns[j]);
+    column.reserve(rows);
+    for (size_t t = 1; t < slices.size(); ++t) {
+      column.insert(column.end(), slices[t].columns[j].begin(), slices[t].columns[j].end());
+    }
+    dataset->AddColumn(names[j], std::move(column));
   }
   return Status::Ok();
 }

@@ -27,7 +27,12 @@ Status ReadFileToString(const std::string& path, std::string* contents) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return IoError(path, "cannot open: " + ErrnoText());
   contents->clear();
-  if (S_ISREG(info.st_mode)) contents->reserve(static_cast<size_t>(info.st_size));
+  // A regular file is read straight into a buffer of its size; anything
+  // else (a pipe, say) in pieces.
+  if (S_ISREG(info.st_mode) && info.st_size > 0) {
+    contents->resize(static_cast<size_t>(info.st_size));
+    contents->resize(std::fread(contents->data(), 1, contents->size(), file));
+  }
   char buffer[1 << 16];
   size_t got = 0;
   while ((got = std::fread(buffer, 1, sizeof(buffer), file)) > 0) contents->append(buffer, got);

@@ -1,6 +1,9 @@
 #include "numbers.h"
 
 #include <charconv>
+#include <cmath>
+
+#include <fast_float/fast_float.h>
 
 #include <glog/logging.h>
 
@@ -8,26 +11,6 @@ namespace tirefit {
 namespace {
 
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
-
-bool IsPlainNumber(const char* begin, const char* end) {
-  const char* p = begin;
-  if (p != end && (*p == '+' || *p == '-')) ++p;
-  int digits = 0;
-  while (p != end && IsDigit(*p)) ++p, ++digits;
-  if (p != end && *p == '.') {
-    ++p;
-    while (p != end && IsDigit(*p)) ++p, ++digits;
-  }
-  if (digits == 0) return false;
-  if (p != end && (*p == 'e' || *p == 'E')) {
-    ++p;
-    if (p != end && (*p == '+' || *p == '-')) ++p;
-    int exponent_digits = 0;
-    while (p != end && IsDigit(*p)) ++p, ++exponent_digits;
-    if (exponent_digits == 0) return false;
-  }
-  return p == end;
-}
 
 }  // namespace
 
@@ -44,12 +27,40 @@ std::string FormatShortest(double value) {
   return out;
 }
 
+const char* PlainNumberEnd(const char* begin, const char* end) {
+  const char* p = begin;
+  if (p != end && (*p == '+' || *p == '-')) ++p;
+  int digits = 0;
+  while (p != end && IsDigit(*p)) ++p, ++digits;
+  if (p != end && *p == '.') {
+    ++p;
+    while (p != end && IsDigit(*p)) ++p, ++digits;
+  }
+  if (digits == 0) return begin;
+  if (p != end && (*p == 'e' || *p == 'E')) {
+    const char* exponent = p + 1;
+    if (exponent != end && (*exponent == '+' || *exponent == '-')) ++exponent;
+    const char* exponent_digits = exponent;
+    while (exponent != end && IsDigit(*exponent)) ++exponent;
+    if (exponent != exponent_digits) p = exponent;  // "1e" ends before the 'e'
+  }
+  return p;
+}
+
 NumberError ParsePlainNumber(const char* begin, const char* end, double* value) {
-  if (!IsPlainNumber(begin, end)) return NumberError::kNotPlain;
+  if (begin == end || PlainNumberEnd(begin, end) != end) return NumberError::kNotPlain;
+  return ConvertPlainNumber(begin, end, value);
+}
+
+NumberError ConvertPlainNumber(const char* begin, const char* end, double* value) {
   if (*begin == '+') ++begin;  // from_chars takes no plus sign
-  const auto [ptr, ec] = std::from_chars(begin, end, *value);
-  if (ec == std::errc::result_out_of_range) return NumberError::kOutOfRange;
-  CHECK(ec == std::errc() && ptr == end) << "from_chars rejected a plain number";
+  const auto [ptr, ec] = fast_float::from_chars(begin, end, *value);
+  CHECK(ptr == end) << "fast_float stopped inside a plain number";
+  // The grammar admits no "inf" or "nan": a non-finite value overflowed.
+  if (ec == std::errc::result_out_of_range || !std::isfinite(*value)) {
+    return NumberError::kOutOfRange;
+  }
+  CHECK(ec == std::errc()) << "fast_float rejected a plain number";
   return NumberError::kNone;
 }
 

@@ -13,11 +13,20 @@ std::string FormatShortest(double value);
 
 enum class NumberError { kNone, kNotPlain, kOutOfRange };
 
-/// Parses [begin, end) when it is a plain decimal number,
-/// `[+-]?(digits[.digits]|.digits)([eE][+-]?digits)?`, that fits a double.
-/// Hex, "inf", "nan", inner spaces and anything else give kNotPlain; a value
-/// beyond the range of a double gives kOutOfRange.
+/// The end of the longest prefix of [begin, end) that is a plain decimal
+/// number, `[+-]?(digits[.[digits]]|.digits)([eE][+-]?digits)?`; `begin`
+/// when there is none.
+const char* PlainNumberEnd(const char* begin, const char* end);
+
+/// Parses [begin, end) when it is a plain decimal number (above) that fits a
+/// double, correctly rounded (fast_float; a value below the smallest
+/// subnormal rounds to 0). Hex, "inf", "nan", inner spaces and anything else
+/// give kNotPlain; a value beyond the largest double gives kOutOfRange.
 NumberError ParsePlainNumber(const char* begin, const char* end, double* value);
+
+/// ParsePlainNumber for text already known to be a whole plain number
+/// (PlainNumberEnd(begin, end) == end, begin != end).
+NumberError ConvertPlainNumber(const char* begin, const char* end, double* value);
 
 }  // namespace tirefit
 
