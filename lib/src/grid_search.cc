@@ -11,6 +11,7 @@
 
 #include "fast_kernel.h"
 #include "grid_cells.h"
+#include "grid_progress.h"
 #include "numbers.h"
 #include "parallel.h"
 
@@ -47,13 +48,13 @@ void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cel
 // The plain search: the formula's χ² at every cell, in blocks spread over
 // the threads, scanned in loop order.
 void SearchEveryCell(const Model& model, const FitData& data, const GridSearchOptions& options,
-                     Clock::time_point start, GridSearchSummary* summary) {
+                     GridSearchSummary* summary) {
   const GridCells cells(options, options.fixed_values);
   summary->chi2 = std::numeric_limits<double>::infinity();
   const int64_t block = std::max<int64_t>(1, kEvaluationsPerBlock / std::max<int64_t>(1, data.num_rows()));
   std::vector<double> chi2;
   std::vector<double> params;
-  double last_progress = 0.0;
+  GridProgress progress(options.show_progress);
   for (int64_t begin = 0; begin < summary->cells; begin += block) {
     const int64_t end = std::min(begin + block, summary->cells);
     EvaluateBlock(model, data, cells, begin, end, summary->num_threads, &chi2);
@@ -68,14 +69,7 @@ void SearchEveryCell(const Model& model, const FitData& data, const GridSearchOp
         summary->trace.push_back({value, params});
       }
     }
-    const double elapsed = SecondsSince(start);
-    if (options.show_progress && elapsed > 1.0 && elapsed - last_progress >= 1.0) {
-      last_progress = elapsed;
-      std::fprintf(stderr, "grid: %lld of %lld cells (%.0f%%), best chi2 %.6g, %.1f s\n",
-                   static_cast<long long>(end), static_cast<long long>(summary->cells),
-                   100.0 * static_cast<double>(end) / static_cast<double>(summary->cells),
-                   summary->chi2, elapsed);
-    }
+    progress.Update(end, summary->cells, "cells");
   }
 }
 
@@ -149,7 +143,7 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
     // The structured search's algebra agrees with the formula to about
     // 1e-12 relative; the best cell's χ² is the formula's own (below).
   } else {
-    SearchEveryCell(model, data, resolved, start, summary);
+    SearchEveryCell(model, data, resolved, summary);
   }
   summary->seconds = SecondsSince(start);
   if (summary->parameters.empty()) {

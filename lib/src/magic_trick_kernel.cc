@@ -13,6 +13,7 @@
 
 #include "compressed_block_cost.h"
 #include "grid_cells.h"
+#include "grid_progress.h"
 #include "magic_trick_simd.h"
 #include "parallel.h"
 #include "tirefit/magic_trick.h"
@@ -146,7 +147,7 @@ struct PairTable {
 // and P.
 template <typename Visit>
 void ForEachPairAndChunk(const Columns& columns, const GridValues& grid, int64_t begin,
-                         int64_t end, const Visit& visit) {
+                         int64_t end, GridProgress* progress, const Visit& visit) {
   const std::vector<double>& a_values = grid.values[MagicTrick::kA];
   const std::vector<double>& p_values = grid.values[MagicTrick::kP];
   std::vector<double> abs_x_pow(kGridChunk);
@@ -161,12 +162,14 @@ void ForEachPairAndChunk(const Columns& columns, const GridValues& grid, int64_t
               at, n);
       }
     }
+    if (progress != nullptr) progress->Update(chunk + n - begin, end - begin, "of the rows' sums");
   }
 }
 
 // The pair table over all rows, the rows split over the threads; partial
 // sums are added in thread order.
-PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_threads) {
+PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_threads,
+                       GridProgress* progress) {
   const size_t pairs = grid.values[MagicTrick::kA].size() * grid.values[MagicTrick::kP].size();
   const int64_t n_rows = static_cast<int64_t>(columns.y.size());
   // Threads need a few dozen rows each to be worth starting.
@@ -183,7 +186,7 @@ PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_t
   ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
     std::vector<double>& sums = partial[static_cast<size_t>(t)];
     sums.assign(2 * pairs, 0.0);
-    ForEachPairAndChunk(columns, grid, begin, end,
+    ForEachPairAndChunk(columns, grid, begin, end, t == 0 ? progress : nullptr,
                         [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
                           double syg = 0.0, sgg = 0.0;
                           ProjectionSums(abs_x_pow, columns.w.data() + at, columns.y.data() + at,
@@ -200,7 +203,7 @@ PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_t
   ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
     std::vector<double>& sums = partial[static_cast<size_t>(t)];
     sums.assign(pairs, 0.0);
-    ForEachPairAndChunk(columns, grid, begin, end,
+    ForEachPairAndChunk(columns, grid, begin, end, t == 0 ? progress : nullptr,
                         [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
                           sums[pair] += ProjectedResidualSum(abs_x_pow, columns.w.data() + at,
                                                              columns.y.data() + at, n, a_pow,
@@ -220,7 +223,7 @@ struct Scan {
 
 // χ² of cells [first, last) from the pair table, in loop order.
 void ScanCells(const GridSearchOptions& options, const GridValues& grid, const PairTable& table,
-               int64_t first, int64_t last, Scan* scan) {
+               int64_t first, int64_t last, GridProgress* progress, Scan* scan) {
   const size_t n_axes = options.axes.size();
   std::vector<int64_t> size(n_axes), index(n_axes);
   std::vector<int> parameter(n_axes);
@@ -238,6 +241,9 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid, const P
   const int64_t n_p = static_cast<int64_t>(grid.values[MagicTrick::kP].size());
   const std::vector<double>& b_values = grid.values[MagicTrick::kB];
   for (int64_t cell = first; cell < last; ++cell) {
+    if (progress != nullptr && ((cell - first) & 0xFFFFF) == 0) {
+      progress->Update(cell - first, last - first, "of the cells");
+    }
     const size_t pair = static_cast<size_t>(at[MagicTrick::kA] * n_p + at[MagicTrick::kP]);
     const double offset = b_values[static_cast<size_t>(at[MagicTrick::kB])] - table.entries[2 * pair];
     const double chi2 = table.minimum[pair] + table.entries[2 * pair + 1] * offset * offset;
@@ -283,7 +289,8 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
                                              grid.values[MagicTrick::kP].size());
   if (pairs > kMaxGridPairs) return false;
   const std::shared_ptr<const Columns> columns = MakeColumns(data, load_scaled_, true);
-  const PairTable table = ProjectPairs(*columns, grid, num_threads);
+  GridProgress progress(options.show_progress);
+  const PairTable table = ProjectPairs(*columns, grid, num_threads, &progress);
 
   // Cell-parallel scan; each thread's improvements are filtered against the
   // running best of the cells before its range, which keeps exactly the
@@ -292,7 +299,8 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
   for (const GridAxis& axis : options.axes) cells *= axis.range.size();
   std::vector<Scan> scans(static_cast<size_t>(std::min<int64_t>(num_threads, cells)));
   ParallelFor(static_cast<int>(scans.size()), cells, [&](int t, int64_t begin, int64_t end) {
-    ScanCells(options, grid, table, begin, end, &scans[static_cast<size_t>(t)]);
+    ScanCells(options, grid, table, begin, end, t == 0 ? &progress : nullptr,
+              &scans[static_cast<size_t>(t)]);
   });
   const GridCells decode(options, {grid.values[0][0], grid.values[1][0], grid.values[2][0]});
   double best = std::numeric_limits<double>::infinity();
