@@ -40,7 +40,8 @@ void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cel
       (*chi2)[static_cast<size_t>(c - begin)] = model.ChiSquare(params.data(), data);
     }
   };
-  ParallelFor(num_threads, end - begin, [&](int, int64_t first, int64_t last) {
+  const int threads = ThreadsFor(num_threads, (end - begin) * data.num_rows(), 1 << 16);
+  ParallelFor(threads, end - begin, [&](int, int64_t first, int64_t last) {
     work(begin + first, begin + last);
   });
 }
@@ -135,7 +136,8 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
   if (resolved.fixed_values.empty()) resolved.fixed_values = info.StartValues();
   *summary = GridSearchSummary();
   summary->num_threads = ResolveThreadCount(options.num_threads);
-  summary->cells = GridCells(resolved, resolved.fixed_values).count();
+  summary->cells = 1;
+  for (const GridAxis& axis : resolved.axes) summary->cells *= axis.range.size();
   summary->evaluations = summary->cells * data.num_rows();
 
   const FastKernel* kernel = options.use_fast_kernel ? model.fast_kernel() : nullptr;

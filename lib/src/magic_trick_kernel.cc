@@ -35,6 +35,7 @@ struct Columns {
 std::shared_ptr<const Columns> MakeColumns(const FitData& data, bool load_scaled, bool with_logs) {
   auto columns = std::make_shared<Columns>();
   const size_t n = static_cast<size_t>(data.num_rows());
+  CHECK_LE(data.num_rows(), std::numeric_limits<int>::max()) << "the SIMD loops count rows in int";
   columns->abs_x.resize(n);
   columns->w.resize(n);
   columns->y = data.y;
@@ -46,10 +47,8 @@ std::shared_ptr<const Columns> MakeColumns(const FitData& data, bool load_scaled
   if (!with_logs) return columns;
   columns->log_abs_x.resize(n);
   columns->nonzero.resize(n);
-  for (size_t r = 0; r < n; ++r) {
-    columns->nonzero[r] = columns->abs_x[r] != 0.0 ? 1.0 : 0.0;
-    columns->log_abs_x[r] = columns->abs_x[r] != 0.0 ? std::log(columns->abs_x[r]) : 0.0;
-  }
+  LogAbsColumn(columns->abs_x.data(), static_cast<int>(n), columns->log_abs_x.data(),
+               columns->nonzero.data());
   return columns;
 }
 
@@ -172,9 +171,9 @@ PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_t
                        GridProgress* progress) {
   const size_t pairs = grid.values[MagicTrick::kA].size() * grid.values[MagicTrick::kP].size();
   const int64_t n_rows = static_cast<int64_t>(columns.y.size());
-  // Threads need a few dozen rows each to be worth starting.
-  const int threads =
-      static_cast<int>(std::min<int64_t>(num_threads, std::max<int64_t>(1, n_rows / 64)));
+  // Threads need a few dozen rows and enough work each to be worth starting.
+  const int threads = std::min(ThreadsFor(num_threads, n_rows * static_cast<int64_t>(pairs), 1 << 17),
+                               ThreadsFor(num_threads, n_rows, 64));
   std::vector<std::vector<double>> partial(static_cast<size_t>(threads));
   auto add_partials = [&](std::vector<double>* total) {
     total->assign(partial[0].size(), 0.0);
@@ -297,7 +296,7 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
   // improvements of a single sequential scan.
   int64_t cells = 1;
   for (const GridAxis& axis : options.axes) cells *= axis.range.size();
-  std::vector<Scan> scans(static_cast<size_t>(std::min<int64_t>(num_threads, cells)));
+  std::vector<Scan> scans(static_cast<size_t>(ThreadsFor(num_threads, cells, 1 << 18)));
   ParallelFor(static_cast<int>(scans.size()), cells, [&](int t, int64_t begin, int64_t end) {
     ScanCells(options, grid, table, begin, end, t == 0 ? &progress : nullptr,
               &scans[static_cast<size_t>(t)]);

@@ -99,6 +99,16 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
 }
 
 TIREFIT_SIMD_CLONES
+void LogAbsColumn(const double* abs_x, int n, double* log_abs, double* nonzero) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const bool is_zero = abs_x[i] == 0.0;
+    log_abs[i] = log(is_zero ? 1.0 : abs_x[i]);
+    nonzero[i] = is_zero ? 0.0 : 1.0;
+  }
+}
+
+TIREFIT_SIMD_CLONES
 void AbsPowColumn(const double* log_abs_x, const double* nonzero, int n, double p, double* out) {
 #pragma omp simd
   for (int i = 0; i < n; ++i) out[i] = nonzero[i] * exp(p * log_abs_x[i]);

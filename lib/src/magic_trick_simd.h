@@ -23,6 +23,9 @@ struct NormalEquations {
 NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, const double* y,
                                           int n, double a, double b, double p);
 
+/// log_abs = ln|x| (0 where x = 0) and nonzero = (x ≠ 0), from |x|.
+void LogAbsColumn(const double* abs_x, int n, double* log_abs, double* nonzero);
+
 /// out = |x|^P (0 where x = 0), from ln|x| and the mask "x ≠ 0".
 void AbsPowColumn(const double* log_abs_x, const double* nonzero, int n, double p, double* out);
 

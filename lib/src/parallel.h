@@ -14,6 +14,13 @@ inline int ResolveThreadCount(int requested) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+/// Threads for `work` units: at most `requested` (0: every core), and no
+/// more than give each `min_work_per_thread` units; at least 1.
+inline int ThreadsFor(int requested, int64_t work, int64_t min_work_per_thread) {
+  const int64_t useful = std::max<int64_t>(1, work / min_work_per_thread);
+  return static_cast<int>(std::min<int64_t>(ResolveThreadCount(requested), useful));
+}
+
 /// Runs work(t, begin, end) for t = 0..T−1 over contiguous, nearly equal
 /// parts of [0, n), T = min(num_threads, n) (at least 1), thread 0 on the
 /// calling thread. Returns when all parts are done.

@@ -1,8 +1,7 @@
 #include "tirefit/range.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <charconv>
 #include <limits>
 
 #include <glog/logging.h>
@@ -23,8 +22,11 @@ constexpr double kUlpSlack = 64 * std::numeric_limits<double>::epsilon();
 
 double RoundTo15Digits(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.15g", value);
-  return std::strtod(buffer, nullptr);
+  const auto printed = std::to_chars(buffer, buffer + sizeof(buffer), value,
+                                     std::chars_format::general, 15);
+  double rounded = value;
+  std::from_chars(buffer, printed.ptr, rounded);
+  return rounded;
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ ResidualStats ComputeResidualStats(const Model& model, const std::vector<double>
   // The formula, evaluated over the threads; the sums then run in row order,
   // so that χ² is bit for bit Model::ChiSquare's.
   std::vector<double> residuals(static_cast<size_t>(n));
-  ParallelFor(ResolveThreadCount(0), n, [&](int, int64_t begin, int64_t end) {
+  ParallelFor(ThreadsFor(0, n, 8192), n, [&](int, int64_t begin, int64_t end) {
     for (int64_t r = begin; r < end; ++r) {
       residuals[static_cast<size_t>(r)] =
           data.y[static_cast<size_t>(r)] - model.Evaluate(params.data(), data.row_inputs(r));

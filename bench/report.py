@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Prints tirefit's benchmarks beside their scipy/numpy peers, as ratios
+against the targets of docs/performance.md. Input: the results directory
+bench/run.sh writes (Google Benchmark JSON files and peers.jsonl)."""
+
+import glob
+import json
+import os
+import sys
+
+
+def load_tirefit(directory):
+    runs = {}
+    for path in glob.glob(os.path.join(directory, "*.json")):
+        with open(path) as f:
+            for b in json.load(f)["benchmarks"]:
+                if b.get("run_type", "iteration") == "iteration":
+                    runs[b["name"]] = b
+    return runs
+
+
+def load_peers(directory):
+    with open(os.path.join(directory, "peers.jsonl")) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def seconds(run):
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
+    return run["real_time"] * scale
+
+
+def find(runs, prefix):
+    for name, run in runs.items():
+        if name.startswith(prefix):
+            return run
+    sys.exit("missing benchmark " + prefix)
+
+
+def peer(records, **match):
+    found = [r for r in records if all(r.get(k) == v for k, v in match.items()) and "error" not in r]
+    if not found:
+        sys.exit("missing peer %r" % match)
+    return found
+
+
+def main():
+    directory = sys.argv[1]
+    runs, peers = load_tirefit(directory), load_peers(directory)
+    rows = []
+
+    def row(what, tirefit, peer_text, ratio, target, met):
+        rows.append((what, tirefit, peer_text, ratio, target, "met" if met else "MISSED"))
+
+    # Grid throughput (point evaluations = cells x rows).
+    for name, points, mode_note in (("seed_grid_336", 336, ""), ("seed_grid_1m", 1260000, ""),
+                                    ("grid128_336", 336, "")):
+        t = find(runs, "RunGrid/%s_fast" % name)
+        cells = int(t["cells"])
+        numpy = [r for r in peer(peers, bench="grid", points=points, mode="percell") if r["cells"] == cells][0]
+        rate = t["point_evals_per_s"]
+        ratio = rate / numpy["point_evals_per_s"]
+        row("grid %s (%d cells)" % (name, cells), "%.3g evals/s" % rate,
+            "numpy %.3g evals/s" % numpy["point_evals_per_s"], "%.1fx" % ratio,
+            ">= 1e9/s and >= 5x numpy", rate >= 1e9 and ratio >= 5)
+    shared = [r for r in peer(peers, bench="grid", points=336, mode="shared")][0]
+    t = find(runs, "RunGrid/grid128_336_fast")
+    row("grid grid128_336 vs numpy sharing A,P", "%.3g evals/s" % t["point_evals_per_s"],
+        "numpy %.3g evals/s" % shared["point_evals_per_s"],
+        "%.1fx" % (t["point_evals_per_s"] / shared["point_evals_per_s"]), "(information)", True)
+    fine = find(runs, "RunGrid/fine_grid_336_fast")
+    row("grid step 1/1024 (%.3g cells)" % fine["cells"], "%.3g evals/s, %.3f s" % (
+        fine["point_evals_per_s"], seconds(fine)), "-", "-", ">= 1e9/s", fine["point_evals_per_s"] >= 1e9)
+    plain = find(runs, "RunGrid/seed_grid_1m_plain")
+    row("grid seed_grid_1m, plain search", "%.3g evals/s" % plain["point_evals_per_s"], "-", "-",
+        "(reference path)", True)
+
+    # Fits.
+    def fit_row(label, bench, rows_count, target_ratio, against, reference=False):
+        t = find(runs, "RunFit/%s" % bench)
+        scipy = peer(peers, bench="fit", rows=rows_count)
+        if against == "curve_fit":
+            scipy = [r for r in scipy if r["method"] == "curve_fit"]
+        best = min(scipy, key=lambda r: r["seconds"])
+        ratio = seconds(t) / best["seconds"]
+        rel = max(abs(t[k] - best[k]) / abs(best[k]) for k in ("A", "B", "P"))
+        target = "(reference path)" if reference else "<= %gx %s" % (target_ratio, against)
+        row(label, "%.4g s, %d it, %.0f B/pt" % (seconds(t), t["iterations"], t["peak_bytes_per_point"]),
+            "%s/%s %.4g s" % (best["method"], best["jac"], best["seconds"]),
+            "%.3fx (params agree to %.1e)" % (ratio, rel), target,
+            rel <= 1e-6 and (reference or ratio <= target_ratio))
+        return t
+
+    fit_row("fit 336 rows (analytic)", "small_336_analytic", 336, 1.0, "curve_fit")
+    fit_row("fit 336 rows (auto-diff)", "small_336_autodiff", 336, 1.0, "curve_fit", True)
+    large = fit_row("fit 1.26 M rows (analytic, cholesky)", "large_1m_analytic_cholesky", 1260000,
+                    0.25, "fastest scipy")
+    fit_row("fit 1.26 M rows (analytic, QR)", "large_1m_analytic_qr", 1260000, 0.25, "fastest scipy")
+    fit_row("fit 1.26 M rows (auto-diff, cholesky)", "large_1m_autodiff_cholesky", 1260000, 0.25,
+            "fastest scipy", True)
+    row("fit 1.26 M rows: peak memory", "%.0f B/point" % large["peak_bytes_per_point"], "-", "-",
+        "<= 200 B/point", large["peak_bytes_per_point"] <= 200)
+
+    # Ingestion.
+    t = find(runs, "ReadCsvFile/beckman_1m")
+    mb_s = t["bytes_per_second"] / 1e6
+    loadtxt = peer(peers, bench="ingest", reader="loadtxt")[0]
+    row("ingest 1.26 M-row CSV (%.1f MB)" % t["file_mb"], "%.0f MB/s" % mb_s,
+        "loadtxt %.0f MB/s" % loadtxt["mb_per_s"], "%.1fx" % (mb_s / loadtxt["mb_per_s"]),
+        ">= 200 MB/s and >= 10x loadtxt", mb_s >= 200 and mb_s / loadtxt["mb_per_s"] >= 10)
+
+    widths = [max(len(str(r[i])) for r in rows + [("benchmark", "tirefit", "peer", "ratio", "target", "")])
+              for i in range(6)]
+    header = ("benchmark", "tirefit", "peer", "ratio", "target", "")
+    for r in [header] + rows:
+        print("  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip())
+    print("\ntargets met: %d of %d" % (sum(r[5] == "met" for r in rows), len(rows)))
+
+
+if __name__ == "__main__":
+    main()

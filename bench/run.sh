@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Every benchmark with its scipy/numpy peer, in one run:
+#   bench/run.sh            (about 3 minutes on 2 cores)
+# Builds tirefit (Release) in build-bench/, makes the data with `tirefit
+# synth`, runs the Google Benchmark binaries and bench/peers/peers.py on the
+# same files and starts, and prints tirefit/peer ratios against the targets
+# (bench/report.py). Raw results: build-bench/results/.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="$root/build-bench"
+out="$build/results"
+data="$build/data"
+"$root/tools/setup.sh"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTIREFIT_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build" >/dev/null
+mkdir -p "$out" "$data"
+rm -f "$out"/*.json "$out"/*.jsonl
+
+tirefit="$build/apps/tirefit"
+cp "$root/datasets/beckman-ferrari-fx.csv" "$data/beckman-336.csv"
+# Beckman's 21 slips x 60 000 loads (0.125 N .. 7500 N) = 1.26 M rows.
+"$tirefit" synth --out="$data/beckman-1m.csv" --ranges=fz=0.125:7500:0.125 2>/dev/null
+export TIREFIT_BENCH_DATA="$data"
+
+echo "tirefit benchmarks ..." >&2
+run_benchmark() {  # binary filter output
+  "$build/bench/$1" --benchmark_filter="$2" --benchmark_format=json \
+    --benchmark_out="$out/$3.json" --benchmark_out_format=json >/dev/null 2>&1
+}
+run_benchmark grid_benchmark . grid
+run_benchmark ingest_benchmark . ingest
+# One fit per process: peak RSS only grows.
+for fit in small_336_analytic small_336_autodiff large_1m_analytic_cholesky \
+           large_1m_analytic_qr large_1m_autodiff_cholesky; do
+  run_benchmark fit_benchmark "/$fit/" "fit-$fit"
+done
+
+echo "scipy/numpy peers ..." >&2
+peers() {  # numpy as a user gets it: without the OpenBLAS core override
+  env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$root/bench/peers/peers.py" "$@"
+}
+seed_grid="A=9.5:9.75:0.125,B=30.5:31.5:0.125,P=2.25:2.5:0.125"
+grid128="A=9.5:9.75:0.0078125,B=30.5:31.5:0.0078125,P=2.25:2.5:0.0078125"
+{
+  peers fit --data="$data/beckman-336.csv" --start=9.625,31,2.375 --repeat=50
+  peers fit --data="$data/beckman-1m.csv" --start=9.625,31,2.375 --repeat=3
+  peers grid --data="$data/beckman-336.csv" --grid="$seed_grid" --repeat=20
+  peers grid --data="$data/beckman-1m.csv" --grid="$seed_grid" --repeat=2
+  peers grid --data="$data/beckman-336.csv" --grid="$grid128"
+  peers grid --data="$data/beckman-336.csv" --grid="$grid128" --mode=shared
+  peers ingest --data="$data/beckman-1m.csv" --repeat=3
+} > "$out/peers.jsonl"
+
+/usr/bin/python3 "$root/bench/report.py" "$out"
