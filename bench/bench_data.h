@@ -1,10 +1,9 @@
 #ifndef TIREFIT_BENCH_BENCH_DATA_H_
 #define TIREFIT_BENCH_BENCH_DATA_H_
 
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "tirefit/tirefit.h"
@@ -31,12 +30,35 @@ inline FitData LoadOrDie(const std::string& name, const std::string& model = "ma
   return data;
 }
 
-/// Peak resident set size of this process so far, in bytes.
-inline double PeakRssBytes() {
-  struct rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) * 1024.0;
+/// A field of /proc/self/status ("VmRSS", "VmHWM") in bytes.
+inline double ProcStatusBytes(const char* field) {
+  std::FILE* status = std::fopen("/proc/self/status", "r");
+  if (status == nullptr) return 0.0;
+  char line[256];
+  double kib = 0.0;
+  const size_t length = std::strlen(field);
+  while (std::fgets(line, sizeof(line), status) != nullptr) {
+    if (std::strncmp(line, field, length) == 0 && line[length] == ':') {
+      kib = std::atof(line + length + 1);
+    }
+  }
+  std::fclose(status);
+  return kib * 1024.0;
 }
+
+/// Resets the peak resident set size (Linux: "5" to /proc/self/clear_refs)
+/// and returns the current one, so that PeakRssBytes() afterwards is the
+/// peak of what runs in between.
+inline double ResetPeakRss() {
+  if (std::FILE* clear = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", clear);
+    std::fclose(clear);
+  }
+  return ProcStatusBytes("VmRSS");
+}
+
+/// Peak resident set size since the last ResetPeakRss(), in bytes.
+inline double PeakRssBytes() { return ProcStatusBytes("VmHWM"); }
 
 }  // namespace tirefit::bench
 

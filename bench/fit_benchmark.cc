@@ -10,8 +10,8 @@ namespace {
 
 void RunFit(benchmark::State& state, const std::string& data_name, Derivatives derivatives,
             LinearSolver solver) {
-  const FitData data = LoadOrDie(data_name);
-  const double rss_with_data = PeakRssBytes();
+  const FitData data = LoadOrDie(data_name);  // the CSV text is freed again
+  const double rss_with_data = ResetPeakRss();
   const Model& model = *FindModel("magic-trick");
   FitOptions options;
   options.start = {9.625, 31.0, 2.375};
@@ -31,10 +31,9 @@ void RunFit(benchmark::State& state, const std::string& data_name, Derivatives d
   state.counters["B"] = summary.parameters[1];
   state.counters["P"] = summary.parameters[2];
   state.counters["chi2"] = summary.chi2;
-  // Memory the fit adds on top of the loaded data, plus the data's own
-  // 24 bytes per row (slip, load, force), per data point. Peak RSS only
-  // grows, so run one benchmark per process for this to be the fit's.
-  state.counters["peak_bytes_per_point"] = (PeakRssBytes() - rss_with_data) / rows + 24.0;
+  // Memory the fits add at their peak on top of the loaded data, plus the
+  // data's own 28 bytes per row (slip, load, force, load group), per point.
+  state.counters["peak_bytes_per_point"] = (PeakRssBytes() - rss_with_data) / rows + 28.0;
 }
 
 void Args(benchmark::internal::Benchmark* b) { b->Arg(4096)->Unit(benchmark::kMillisecond); }

@@ -16,7 +16,7 @@ void ReadCsvFile(benchmark::State& state, const std::string& name) {
     state.SkipWithError(("missing " + path + " (run bench/run.sh)").c_str());
     return;
   }
-  const double before = PeakRssBytes();
+  const double before = ResetPeakRss();
   int64_t rows = 0;
   for (auto _ : state) {
     Dataset dataset;
@@ -28,6 +28,7 @@ void ReadCsvFile(benchmark::State& state, const std::string& name) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * info.st_size);
   state.counters["rows"] = static_cast<double>(rows);
   state.counters["file_mb"] = static_cast<double>(info.st_size) / 1e6;
+  // The file's text and the columns, at their peak.
   state.counters["peak_rss_mb_added"] = (PeakRssBytes() - before) / 1e6;
 }
 
