@@ -9,6 +9,7 @@ packages=(
   libceres-dev libeigen3-dev libgflags-dev libgoogle-glog-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfast-float-dev
   python3 python3-numpy python3-scipy
+  clang libclang-rt-14-dev
 )
 
 missing=()

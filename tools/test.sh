@@ -2,10 +2,11 @@
 # The whole test suite: installs what is missing, builds with warnings as
 # errors, runs every test, builds and runs the find_package example against
 # an installed tirefit, then builds and runs the suite again under
-# AddressSanitizer + UndefinedBehaviorSanitizer.
+# AddressSanitizer + UndefinedBehaviorSanitizer, and fuzzes the parsers.
 #
-#   tools/test.sh                 everything (what CI runs)
-#   tools/test.sh --no-sanitize   skip the sanitizer stage
+#   tools/test.sh                 everything (what CI runs): also 60 s of
+#                                 fuzzing per target (tools/fuzz.sh)
+#   tools/test.sh --no-sanitize   skip the sanitizer and fuzz stages
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 sanitize=1
@@ -45,4 +46,6 @@ if ((sanitize)); then
   stage "tests under ASan + UBSan"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure
+  stage "fuzzing (libFuzzer, ASan + UBSan)"
+  "$root/tools/fuzz.sh"
 fi

@@ -1,0 +1,42 @@
+// libFuzzer target: any bytes into the CSV reader. It must never crash,
+// hang or accept a non-finite number, and whatever it accepts must survive
+// FormatCsv -> ParseCsv unchanged. Built and run by tools/fuzz.sh.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "tirefit/csv.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  tirefit::Dataset dataset;
+  const tirefit::Status status = tirefit::ParseCsv(text, "fuzz.csv", &dataset);
+  if (!status.ok()) {
+    // Every refusal names the source and a line.
+    if (status.message().rfind("fuzz.csv:", 0) != 0) std::abort();
+    return 0;
+  }
+  if (dataset.num_rows() < 1 || dataset.num_columns() < 1) std::abort();
+  for (int j = 0; j < dataset.num_columns(); ++j) {
+    for (double value : dataset.column(j)) {
+      if (!std::isfinite(value)) std::abort();
+    }
+  }
+  // Names with commas or quotes are legal quoted; FormatCsv writes plain
+  // names, so only check the round trip of plain ones.
+  for (const std::string& name : dataset.column_names()) {
+    if (name.find_first_of(",\"\r\n") != std::string::npos || name != std::string(name.c_str()) ||
+        name.front() == ' ' || name.back() == ' ' || name.front() == '\t' || name.back() == '\t') {
+      return 0;
+    }
+  }
+  tirefit::Dataset again;
+  if (!tirefit::ParseCsv(tirefit::FormatCsv(dataset), "again.csv", &again).ok()) std::abort();
+  if (again.column_names() != dataset.column_names()) std::abort();
+  for (int j = 0; j < dataset.num_columns(); ++j) {
+    if (again.column(j) != dataset.column(j)) std::abort();
+  }
+  return 0;
+}

@@ -1,0 +1,42 @@
+// libFuzzer target: any text as the --grid, --start, --fix and --columns
+// flags of every model. Parsers must refuse or accept, never crash; an
+// accepted grid must be a valid search. Built and run by tools/fuzz.sh.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "tirefit/fit_data.h"
+#include "tirefit/grid_search.h"
+#include "tirefit/model.h"
+#include "tirefit/parameter_spec.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string spec(reinterpret_cast<const char*>(data), size);
+  for (const std::string& name : tirefit::ModelNames()) {
+    const tirefit::ModelInfo& model = tirefit::FindModel(name)->info();
+    std::vector<tirefit::GridAxis> axes;
+    if (tirefit::ParseGridAxes(spec, "--grid", model, &axes).ok()) {
+      tirefit::GridSearchOptions options;
+      options.axes = axes;
+      std::string error;
+      if (!options.IsValid(model, &error) && error.find("10^15") == std::string::npos) std::abort();
+      // Every axis has values, all within lo..hi up to the 15-digit rounding.
+      for (const tirefit::GridAxis& axis : axes) {
+        const tirefit::Range& r = axis.range;
+        const double slack = 1e-12 * (std::abs(r.lo) + std::abs(r.hi) + r.step);
+        if (r.size() < 1 || r.value(0) < r.lo - slack || r.value(r.size() - 1) > r.hi + slack) {
+          std::abort();
+        }
+      }
+    }
+    std::vector<double> values = model.StartValues();
+    (void)tirefit::ParseParameterValues(spec, "--start", model, &values);
+    std::vector<int> fixed;
+    (void)tirefit::ParseParameterNames(spec, "--fix", model, &fixed);
+    tirefit::ColumnMap columns;
+    (void)tirefit::ParseColumnMap(spec, model, &columns);
+  }
+  return 0;
+}
