@@ -26,10 +26,11 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
   *help = false;
   for (int i = first; i < argc; ++i) {
     const std::string argument = argv[i];
-    if (argument == "--help" || argument == "-h" || argument == "-help") {
-      *help = true;
-      continue;
-    }
+    *help = *help || argument == "--help" || argument == "-h" || argument == "-help";
+  }
+  if (*help) return Status::Ok();  // --help wins over anything else on the line
+  for (int i = first; i < argc; ++i) {
+    const std::string argument = argv[i];
     if (argument.rfind("--", 0) != 0 || argument.size() == 2) {
       return Usage(command, "unexpected argument '" + argument + "'");
     }

@@ -21,7 +21,8 @@ struct Command {
 /// "--name value" is not accepted (a value must follow '='), "--flag" and
 /// "--noflag" for booleans. Unknown flags, flags of other subcommands,
 /// positional arguments and unparsable values give kInvalidInput naming
-/// the flag. Sets *help when --help is among the arguments.
+/// the flag. Sets *help (and sets no flag) when --help is among the
+/// arguments.
 Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
 
 /// The help text of one subcommand: usage and its flags with defaults.

@@ -34,7 +34,8 @@ const Command kCommands[] = {
     {"grid",
      "Evaluates chi-square at every cell of a grid over some of the model's parameters (the "
      "others fixed at --start) and reports the best cell and each improvement in loop order.",
-     "tirefit grid [--data=CSV] [--model=NAME] --grid=NAME=lo:hi:step,... [flags]",
+     "tirefit grid [--data=CSV] [--model=NAME] [--grid=NAME=lo:hi:step,...] [flags]\n"
+     "       (--grid is required for every model but magic-trick)",
      {TIREFIT_DATA_FLAGS, "grid", "start", "threads", "progress", TIREFIT_OUTPUT_FLAGS},
      &RunGrid},
     {"fit",

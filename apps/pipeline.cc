@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "command_line.h"
@@ -22,6 +23,22 @@ std::string ModelList() {
   std::string list;
   for (const std::string& name : ModelNames()) list += (list.empty() ? "" : ", ") + name;
   return list;
+}
+
+// Loads are in N; a rig file in kN fits "successfully" against the bounds.
+void WarnOfLoadsInKilonewtons(const Inputs& inputs) {
+  const FitData& data = inputs.data;
+  if (data.load_input < 0) return;
+  double largest = 0.0;
+  for (int64_t r = 0; r < data.num_rows(); ++r) {
+    largest = std::max(largest, data.row_inputs(r)[data.load_input]);
+  }
+  if (largest > 0.0 && largest < 50.0) {
+    std::fprintf(stderr,
+                 "tirefit: warning: %s: every load is below 50 N; loads are read in N "
+                 "(are these kN?)\n",
+                 inputs.data_path.c_str());
+  }
 }
 
 }  // namespace
@@ -46,8 +63,9 @@ Status LoadInputs(Inputs* inputs) {
   inputs->data_path = FLAGS_data.empty() ? BundledDataset() : FLAGS_data;
   Dataset dataset;
   status = ReadCsv(inputs->data_path, &dataset);
-  if (!status.ok()) return status;
-  return MakeFitData(dataset, info, columns, &inputs->data);
+  if (status.ok()) status = MakeFitData(dataset, info, columns, &inputs->data);
+  if (status.ok()) WarnOfLoadsInKilonewtons(*inputs);
+  return status;
 }
 
 Status MakeGridOptions(const ModelInfo& model, GridSearchOptions* options) {

@@ -410,3 +410,28 @@ TEST(ReadCsvTest, EmptyFileIsInvalidInput) {
 
 }  // namespace
 }  // namespace tirefit
+
+namespace tirefit {
+namespace {
+
+// Found by tests/fuzz/csv_fuzzer.cc: a header name that began with a
+// byte-order mark (after blanks the reader trims) was written unquoted and
+// read back as a BOM, losing the name. FormatCsv quotes every name that
+// would not read back as itself.
+TEST(FormatCsvNames, OddNamesReadBackAsThemselves) {
+  for (const std::string& name : {std::string("\xEF\xBB\xBFz"), std::string("a,b"),
+                                 std::string("say \"hi\""), std::string(" lead"),
+                                 std::string("trail\t"), std::string("Fz [N]")}) {
+    Dataset dataset("names.csv");
+    dataset.AddColumn(name, {1.5, -2.0});
+    dataset.AddColumn("y", {0.0, 3.0});
+    Dataset again;
+    const Status status = ParseCsv(FormatCsv(dataset), "again.csv", &again);
+    ASSERT_TRUE(status.ok()) << status.message();
+    EXPECT_EQ(again.column_names(), dataset.column_names());
+    EXPECT_EQ(again.column(0), dataset.column(0));
+  }
+}
+
+}  // namespace
+}  // namespace tirefit

@@ -14,6 +14,8 @@ cmake --build "$build" --target csv_fuzzer spec_fuzzer
 
 corpus="$build/corpus"
 mkdir -p "$corpus/csv" "$corpus/spec"
+# Inputs that once failed, kept as seeds.
+cp "$root"/tests/fuzz/corpus/csv/* "$corpus/csv/"
 head -c 2000 "$root/datasets/beckman-ferrari-fx.csv" > "$corpus/csv/beckman-head.csv"
 printf 'x,"y ""q""",z\r\n1,2e5,-.5\r\n+3,4.,5E-3\r\n\r\n' > "$corpus/csv/quoted.csv"
 printf 'a,b\n1,2\n\n3,4\n' > "$corpus/csv/blank.csv"

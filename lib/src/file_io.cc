@@ -62,8 +62,10 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
     }
     written += static_cast<size_t>(n);
   }
-  // mkstemp creates the file 0600; give it the usual permissions.
-  fchmod(fd, 0644);
+  // mkstemp creates the file 0600; give it what open() would: 0666 & ~umask.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
   if (close(fd) != 0 || std::rename(temporary.c_str(), path.c_str()) != 0) {
     const std::string error = ErrnoText();
     unlink(temporary.c_str());

@@ -16,7 +16,7 @@ const ModelInfo& Pacejka89Fx::Info() {
       ForceVariable(),
       {
           {"b0", kFerrari[0], 0.1, 10.0, "1", "shape factor C"},
-          {"b1", kFerrari[1], -1e3, 1e3, "1/kN", "load dependence of the friction coefficient"},
+          {"b1", kFerrari[1], -1e3, 1e3, "N/kN^2", "load dependence of the friction coefficient"},
           {"b2", kFerrari[2], 0.0, 1e4, "N/kN", "friction coefficient x 1000"},
           {"b3", kFerrari[3], -1e4, 1e4, "N/%/kN^2", "curvature of stiffness BCD in load"},
           {"b4", kFerrari[4], -1e4, 1e4, "N/%/kN", "change of stiffness BCD with load"},

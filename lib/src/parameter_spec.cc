@@ -34,15 +34,17 @@ Status DuplicateError(const std::string& flag, const ModelInfo& model, int index
 Status ParseParameterValues(const std::string& spec, const std::string& flag,
                             const ModelInfo& model, std::vector<double>* values) {
   std::set<int> seen;
+  std::vector<double> parsed = *values;  // *values changes only on success
   for (const std::string& item : SplitList(spec)) {
     int index = 0;
     std::string text;
     Status status = SplitAssignment(item, flag, model, &index, &text);
     if (!status.ok()) return status;
     if (!seen.insert(index).second) return DuplicateError(flag, model, index);
-    status = ParseDouble(text, flag + " " + model.parameters[index].name, &(*values)[index]);
+    status = ParseDouble(text, flag + " " + model.parameters[index].name, &parsed[index]);
     if (!status.ok()) return status;
   }
+  *values = std::move(parsed);
   return Status::Ok();
 }
 

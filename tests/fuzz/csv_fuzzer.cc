@@ -24,14 +24,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (!std::isfinite(value)) std::abort();
     }
   }
-  // Names with commas or quotes are legal quoted; FormatCsv writes plain
-  // names, so only check the round trip of plain ones.
-  for (const std::string& name : dataset.column_names()) {
-    if (name.find_first_of(",\"\r\n") != std::string::npos || name != std::string(name.c_str()) ||
-        name.front() == ' ' || name.back() == ' ' || name.front() == '\t' || name.back() == '\t') {
-      return 0;
-    }
-  }
   tirefit::Dataset again;
   if (!tirefit::ParseCsv(tirefit::FormatCsv(dataset), "again.csv", &again).ok()) std::abort();
   if (again.column_names() != dataset.column_names()) std::abort();

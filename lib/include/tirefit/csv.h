@@ -12,12 +12,13 @@ namespace tirefit {
 /// and numeric rows into `dataset`.
 ///
 /// The reader is strict, because a silently misread rig file is worse than a
-/// refused one. Accepted: LF or CRLF line ends, an optional UTF-8 byte-order
+/// refused one. Accepted: LF, CRLF or CR line ends, an optional UTF-8 byte-order
 /// mark, blank lines at the end of the file, spaces or tabs around a cell,
 /// double-quoted header names and cells ("" is a quote inside quotes).
 /// Every number must be plain decimal or exponent notation,
-/// `[+-]?(digits[.digits]|.digits)([eE][+-]?digits)?`, finite and
-/// representable as a double. Anything else - an empty or non-numeric cell,
+/// `[+-]?(digits[.[digits]]|.digits)([eE][+-]?digits)?` ("1." and ".5" are
+/// numbers), and not beyond the largest double (a value below the smallest
+/// subnormal reads as 0). Anything else - an empty or non-numeric cell,
 /// hex, inner spaces, NaN/Inf, overflow, a ragged row, a header repeated
 /// mid-file, broken quoting, control or NUL bytes, a blank line between rows,
 /// a file with no header or no rows - returns kInvalidInput with the message
@@ -28,8 +29,9 @@ Status ReadCsv(const std::string& path, Dataset* dataset);
 /// Parses CSV text already in memory; `source` names it in messages.
 Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset);
 
-/// Formats `dataset` as CSV: a header line, then one line per row with every
-/// value in the shortest form that reads back to the same double.
+/// Formats `dataset` as CSV that ParseCsv reads back to the same dataset: a
+/// header line (names quoted where they need it), then one line per row with
+/// every value in the shortest form that reads back to the same double.
 std::string FormatCsv(const Dataset& dataset);
 
 }  // namespace tirefit

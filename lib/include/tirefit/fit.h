@@ -34,7 +34,7 @@ struct FitOptions {
   bool use_bounds = true;
   LinearSolver linear_solver = LinearSolver::kDenseQr;
   int max_iterations = 500;
-  /// Ceres' tolerances. Its defaults (1e-6, 1e-8, 1e-10) stop several
+  /// Ceres' tolerances. Its defaults (function 1e-6, gradient 1e-10, parameter 1e-8) stop several
   /// significant digits short of the optimum on tire data; these converge
   /// to the optimum within round-off.
   double function_tolerance = 1e-15;

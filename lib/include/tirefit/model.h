@@ -38,9 +38,12 @@ struct ResidualOptions {
 };
 
 /// A tire model as the search and fit machinery see it: one templated formula
-/// (MagicTrick, Pacejka89Fx, ...) behind a uniform interface. Every method
-/// evaluates that same formula: with doubles for Evaluate and ChiSquare, with
-/// ceres::Jet for the auto-differentiated residuals.
+/// (MagicTrick, Pacejka89Fx, ...) behind a uniform interface. Evaluate,
+/// ChiSquare and the auto-differentiated residuals (ceres::Jet) all evaluate
+/// that one formula. A model may also have a FastKernel (the Magic Trick
+/// does): hand-derived, vectorised residuals and a structured grid search,
+/// which Fit and GridSearch use by default and which tests hold to the
+/// formula; every reported χ² and statistic comes from the formula.
 class Model {
  public:
   virtual ~Model() = default;

@@ -11,7 +11,8 @@
 namespace tirefit {
 
 /// Parses "NAME=value,NAME=value" (the --start and --params flags) and
-/// overwrites those entries of `values` (sized to the model's parameters).
+/// overwrites those entries of `values` (sized to the model's parameters);
+/// on an error `values` is left as it was.
 Status ParseParameterValues(const std::string& spec, const std::string& flag,
                             const ModelInfo& model, std::vector<double>* values);
 
