@@ -23,6 +23,28 @@ __attribute__((simd("notinbranch"))) double log(double) noexcept;
 #define TIREFIT_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 
 namespace tirefit {
+namespace {
+
+// One row: its residual and the derivatives of r with respect to (A, B, P),
+// the formulas of magic_trick_kernel.h. Inlined into the SIMD loops.
+struct Row {
+  double r, ja, jb, jp;
+};
+
+inline Row EvaluateRow(double abs_x, double w, double y, double abs_a, double p_over_a, double b,
+                       double p) {
+  const double u = abs_a * abs_x;
+  // ln|A·x| from the product itself: ln|A| + ln|x| would cancel where
+  // |A·x| ≈ 1 and lose the digits of ∂r/∂P.
+  const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
+  const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
+  const double inverse_d = 1.0 / (1.0 + t);
+  const double g = w * inverse_d;
+  const double bgt_over_d = b * g * t * inverse_d;
+  return {y - b * g, p_over_a * bgt_over_d, -g, bgt_over_d * log_u};
+}
+
+}  // namespace
 
 TIREFIT_SIMD_CLONES
 void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, int n, double a,
@@ -31,27 +53,16 @@ void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, 
   const double p_over_a = a != 0.0 ? p / a : 0.0;
   if (jacobian == nullptr) {
 #pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      const double u = abs_a * abs_x[i];
-      const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log(u > 0.0 ? u : 1.0));
-      r[i] = y[i] - b * w[i] / (1.0 + t);
-    }
+    for (int i = 0; i < n; ++i) r[i] = EvaluateRow(abs_x[i], w[i], y[i], abs_a, p_over_a, b, p).r;
     return;
   }
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
-    const double u = abs_a * abs_x[i];
-    // ln|A·x| from the product itself: ln|A| + ln|x| would cancel where
-    // |A·x| ≈ 1 and lose the digits of ∂r/∂P.
-    const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
-    const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
-    const double inverse_d = 1.0 / (1.0 + t);
-    const double g = w[i] * inverse_d;
-    const double bgt_over_d = b * g * t * inverse_d;
-    r[i] = y[i] - b * g;
-    jacobian[3 * i] = p_over_a * bgt_over_d;
-    jacobian[3 * i + 1] = -g;
-    jacobian[3 * i + 2] = bgt_over_d * log_u;
+    const Row row = EvaluateRow(abs_x[i], w[i], y[i], abs_a, p_over_a, b, p);
+    r[i] = row.r;
+    jacobian[3 * i] = row.ja;
+    jacobian[3 * i + 1] = row.jb;
+    jacobian[3 * i + 2] = row.jp;
   }
 }
 
@@ -63,26 +74,17 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
   double aa = 0, ab = 0, ap = 0, bb = 0, bp = 0, pp = 0, ar = 0, br = 0, pr = 0, rr = 0;
 #pragma omp simd reduction(+ : aa, ab, ap, bb, bp, pp, ar, br, pr, rr)
   for (int i = 0; i < n; ++i) {
-    const double u = abs_a * abs_x[i];
-    const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
-    const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
-    const double inverse_d = 1.0 / (1.0 + t);
-    const double g = w[i] * inverse_d;
-    const double r = y[i] - b * g;
-    const double bgt_over_d = b * g * t * inverse_d;
-    const double ja = p_over_a * bgt_over_d;
-    const double jb = -g;
-    const double jp = bgt_over_d * log_u;
-    aa += ja * ja;
-    ab += ja * jb;
-    ap += ja * jp;
-    bb += jb * jb;
-    bp += jb * jp;
-    pp += jp * jp;
-    ar += ja * r;
-    br += jb * r;
-    pr += jp * r;
-    rr += r * r;
+    const Row row = EvaluateRow(abs_x[i], w[i], y[i], abs_a, p_over_a, b, p);
+    aa += row.ja * row.ja;
+    ab += row.ja * row.jb;
+    ap += row.ja * row.jp;
+    bb += row.jb * row.jb;
+    bp += row.jb * row.jp;
+    pp += row.jp * row.jp;
+    ar += row.ja * row.r;
+    br += row.jb * row.r;
+    pr += row.jp * row.r;
+    rr += row.r * row.r;
   }
   NormalEquations out;
   out.jtj[0] = aa;
