@@ -38,6 +38,10 @@ TEST_F(ReporterTest, ConsoleSetsGridBesideCeres) {
   EXPECT_NE(text.find("2.89942e+07"), std::string::npos);  // Beckman's printed chi2
   EXPECT_NE(text.find("yes (CONVERGENCE)"), std::string::npos);
   EXPECT_NE(text.find("Ceres lowers chi-square by"), std::string::npos);
+  // Beckman's run prints {4.08339 × 10^7, 9.5, 30.5, 2.25} first and
+  // {2.89942 × 10^7, 9.625, 31., 2.375} last (Part 29).
+  EXPECT_NE(text.find("{4.08339e+07, 9.5, 30.5, 2.25}"), std::string::npos) << text;
+  EXPECT_NE(text.find("{2.89942e+07, 9.625, 31, 2.375}"), std::string::npos) << text;
 }
 
 TEST_F(ReporterTest, JsonHasTheDocumentedKeys) {

@@ -14,7 +14,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string Format(const char* format, double value) {
+std::string Printf(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), format, value);
   return buffer;
@@ -77,26 +77,26 @@ std::vector<Row> Rows(const RunReport& report) {
   };
   for (int i = 0; i < model.num_parameters(); ++i) {
     add(model.parameters[i].name, [&] { return FormatShortest(grid->parameters[i]); },
-        [&] { return Format("%.10g", fit->parameters[i]); });
+        [&] { return Printf("%.10g", fit->parameters[i]); });
   }
   const std::string unit = model.output.unit;
-  add("chi-square [" + unit + "^2]", [&] { return Format("%.6g", grid->chi2); },
-      [&] { return Format("%.6g", fit->chi2); });
-  add("RMS error [" + unit + "]", [&] { return Format("%.4g", grid->stats.rms); },
-      [&] { return Format("%.4g", fit->stats.rms); });
-  add("max |error| [" + unit + "]", [&] { return Format("%.4g", grid->stats.max_abs_error); },
-      [&] { return Format("%.4g", fit->stats.max_abs_error); });
+  add("chi-square [" + unit + "^2]", [&] { return Printf("%.6g", grid->chi2); },
+      [&] { return Printf("%.6g", fit->chi2); });
+  add("RMS error [" + unit + "]", [&] { return Printf("%.4g", grid->stats.rms); },
+      [&] { return Printf("%.4g", fit->stats.rms); });
+  add("max |error| [" + unit + "]", [&] { return Printf("%.4g", grid->stats.max_abs_error); },
+      [&] { return Printf("%.4g", fit->stats.max_abs_error); });
   add("max % error near peak",
-      [&] { return Format("%.3g", grid->stats.max_percent_error_near_peak); },
-      [&] { return Format("%.3g", fit->stats.max_percent_error_near_peak); });
+      [&] { return Printf("%.3g", grid->stats.max_percent_error_near_peak); },
+      [&] { return Printf("%.3g", fit->stats.max_percent_error_near_peak); });
   add("cells / iterations", [&] { return std::to_string(grid->cells); },
       [&] { return std::to_string(fit->iterations); });
   add("model evaluations", [&] { return std::to_string(grid->evaluations); },
       [&] { return std::string("-"); });
   add("converged", [&] { return std::string("-"); },
       [&] { return std::string(fit->converged ? "yes" : "no") + " (" + fit->termination + ")"; });
-  add("wall time [s]", [&] { return Format("%.3g", grid->seconds); },
-      [&] { return Format("%.3g", fit->seconds); });
+  add("wall time [s]", [&] { return Printf("%.3g", grid->seconds); },
+      [&] { return Printf("%.3g", fit->seconds); });
   return rows;
 }
 
@@ -120,6 +120,14 @@ std::string ConsoleReporter::Format(const RunReport& report) const {
     if (report.grid) out << Pad(row.grid, 24);
     if (report.fit) out << row.fit;
     out << "\n";
+  }
+  if (report.grid) {
+    out << "\nGrid improvements in loop order (chi2, " << report.model->ParameterList() << "):\n";
+    for (const GridImprovement& step : report.grid->trace) {
+      out << "  {" << Printf("%.6g", step.chi2);
+      for (double value : step.parameters) out << ", " << FormatShortest(value);
+      out << "}\n";
+    }
   }
   if (report.grid && report.fit) {
     const double drop = report.grid->chi2 - report.fit->chi2;
