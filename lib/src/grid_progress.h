@@ -19,8 +19,9 @@ class GridProgress {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     if (elapsed <= 1.0 || elapsed - last_ < 1.0) return;
     last_ = elapsed;
-    std::fprintf(stderr, "grid: %.1f%% %s done, %.1f s\n",
-                 100.0 * static_cast<double>(done) / static_cast<double>(total), what, elapsed);
+    const double fraction = static_cast<double>(done) / static_cast<double>(total);
+    std::fprintf(stderr, "grid: %.1f%% %s done, %.1f s, about %.0f s to go\n", 100.0 * fraction,
+                 what, elapsed, fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0);
   }
 
  private:
