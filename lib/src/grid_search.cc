@@ -33,16 +33,13 @@ constexpr int64_t kEvaluationsPerBlock = 1 << 24;
 void EvaluateBlock(const Model& model, const FitData& data, const GridCells& cells, int64_t begin,
                    int64_t end, int num_threads, std::vector<double>* chi2) {
   chi2->resize(static_cast<size_t>(end - begin));
-  auto work = [&](int64_t first, int64_t last) {
+  const int threads = ThreadsFor(num_threads, (end - begin) * data.num_rows(), 1 << 16);
+  ParallelFor(threads, end - begin, [&](int, int64_t first, int64_t last) {
     std::vector<double> params;
-    for (int64_t c = first; c < last; ++c) {
+    for (int64_t c = begin + first; c < begin + last; ++c) {
       cells.Decode(c, &params);
       (*chi2)[static_cast<size_t>(c - begin)] = model.ChiSquare(params.data(), data);
     }
-  };
-  const int threads = ThreadsFor(num_threads, (end - begin) * data.num_rows(), 1 << 16);
-  ParallelFor(threads, end - begin, [&](int, int64_t first, int64_t last) {
-    work(begin + first, begin + last);
   });
 }
 
@@ -138,23 +135,27 @@ Status GridSearch(const Model& model, const FitData& data, const GridSearchOptio
   summary->num_threads = ResolveThreadCount(options.num_threads);
   summary->cells = 1;
   for (const GridAxis& axis : resolved.axes) summary->cells *= axis.range.size();
+  if (static_cast<double>(summary->cells) * static_cast<double>(data.num_rows()) > 9e18) {
+    return Status::InvalidInput("grid: " + std::to_string(summary->cells) + " cells times " +
+                                std::to_string(data.num_rows()) +
+                                " rows is more evaluations than can be counted");
+  }
   summary->evaluations = summary->cells * data.num_rows();
 
   const FastKernel* kernel = options.use_fast_kernel ? model.fast_kernel() : nullptr;
-  if (kernel != nullptr && kernel->SearchGrid(data, resolved, summary->num_threads, summary)) {
-    // The structured search's algebra agrees with the formula to about
-    // 1e-12 relative; the best cell's χ² is the formula's own (below).
-  } else {
-    SearchEveryCell(model, data, resolved, summary);
-  }
-  summary->seconds = SecondsSince(start);
+  const bool structured =
+      kernel != nullptr && kernel->SearchGrid(data, resolved, summary->num_threads, summary);
+  if (!structured) SearchEveryCell(model, data, resolved, summary);
   if (summary->parameters.empty()) {
     return Status::NumericalFailure("grid: no cell of the " + std::to_string(summary->cells) +
                                     " has a finite chi-square");
   }
+  // The best cell's χ² is the formula's own, also after a structured search
+  // (whose algebra agrees with the formula to about 1e-12 relative).
   summary->stats = ComputeResidualStats(model, summary->parameters, data);
   summary->chi2 = summary->stats.chi2;
   summary->trace.back().chi2 = summary->chi2;
+  summary->seconds = SecondsSince(start);
   return Status::Ok();
 }
 
