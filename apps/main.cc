@@ -97,6 +97,11 @@ int Main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   FLAGS_logtostderr = true;
+  // Ceres reports a non-finite residual evaluation (a trial step the solver
+  // then rejects, or a start where the model is not finite) as a glog
+  // warning of a screenful; the CLI reports failures in one line of its own.
+  // Broken invariants (CHECK, FATAL) still print.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   google::InitGoogleLogging(argv[0]);
   return tirefit::cli::Main(argc, argv);
 }

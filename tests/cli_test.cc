@@ -544,6 +544,17 @@ TEST_F(CliTest, FitThatDoesNotConvergeExitsOne) {
   EXPECT_THAT(result.out, HasSubstr("no (NO_CONVERGENCE)"));
 }
 
+TEST_F(CliTest, NonFiniteStartExitsOneInOneLine) {
+  // b2 = 0 makes D = 0 and B = BCD/(C·D) infinite: the Pac89 model is NaN at
+  // every row. Ceres' screenful of glog warnings about it must not reach the
+  // user; tirefit's own one-line error does.
+  const Result result = Run({"fit", "--model=pac89-fx", "--start=b2=0", "--nobounds"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.err, StartsWith("tirefit: fit: the model is not finite at the start values"));
+  ExpectOneLine(result.err);
+  EXPECT_EQ(result.out, "");
+}
+
 TEST_F(CliTest, RemappedColumnsReadTheSameData) {
   // The bundled file with renamed columns, read through --columns, gives the
   // same fit as the original.

@@ -66,7 +66,9 @@ struct FitSummary {
 /// Runs the fit. Returns kInvalidInput for invalid options (or fewer rows than
 /// free parameters), kNumericalFailure when the start or the result is not
 /// finite. A fit that ran but did not converge returns Ok with
-/// summary->converged == false.
+/// summary->converged == false. Ceres logs non-finite evaluations (rejected
+/// trial steps, a non-finite start) through glog; set FLAGS_minloglevel to
+/// silence them.
 Status Fit(const Model& model, const FitData& data, const FitOptions& options,
            FitSummary* summary);
 
