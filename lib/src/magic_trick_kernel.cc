@@ -118,24 +118,19 @@ constexpr int64_t kMaxGridPairs = 1 << 20;
 // The values each of A, B, P takes in the grid (a fixed one takes one).
 struct GridValues {
   std::vector<double> values[3];
-  int axis_of[3] = {-1, -1, -1};  // axis index per parameter, -1 if fixed
 };
 
 GridValues ValuesOf(const GridSearchOptions& options) {
   GridValues grid;
   CHECK_EQ(options.fixed_values.size(), 3u);
   for (int k = 0; k < 3; ++k) grid.values[k] = {options.fixed_values[k]};
-  for (size_t axis = 0; axis < options.axes.size(); ++axis) {
-    const int parameter = options.axes[axis].parameter;
-    grid.values[parameter] = options.axes[axis].range.Values();
-    grid.axis_of[parameter] = static_cast<int>(axis);
-  }
+  for (const GridAxis& axis : options.axes) grid.values[axis.parameter] = axis.range.Values();
   return grid;
 }
 
-// Per (A, P) pair a·nP + p, the projection of B: after the first pass
-// (sums) entries hold (Syg, Sgg); FinishProjection turns them into (B*, Sgg);
-// the second pass adds χ²(B*) into `minimum`.
+// Per (A, P) pair a·nP + p, the projection of B: `entries` holds (B*, Sgg)
+// (the first pass sums (Syg, Sgg), then B* = Syg/Sgg), `minimum` χ²(B*) (the
+// second pass).
 struct PairTable {
   std::vector<double> entries;  // two per pair
   std::vector<double> minimum;  // χ²(B*) per pair
@@ -301,7 +296,7 @@ bool MagicTrickKernel::SearchGrid(const FitData& data, const GridSearchOptions& 
     ScanCells(options, grid, table, begin, end, t == 0 ? &progress : nullptr,
               &scans[static_cast<size_t>(t)]);
   });
-  const GridCells decode(options, {grid.values[0][0], grid.values[1][0], grid.values[2][0]});
+  const GridCells decode(options, options.fixed_values);
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> params;
   for (const Scan& scan : scans) {
