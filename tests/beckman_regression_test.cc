@@ -49,6 +49,16 @@ TEST_P(BeckmanRegression, ReachesTheCertifiedOptimum) {
         << "parameter " << i << " = " << summary.parameters[i];
   }
   EXPECT_GE(LogRelativeError(summary.chi2, kCertifiedChi2), 12.0) << summary.chi2;
+  // Standard errors: reference_optimum.py's param_stderr, sqrt(diag((JᵀJ)⁻¹
+  // · χ²/(n − 3))) at the certified optimum: 0.10606231481729753,
+  // 0.3410684695250667, 0.029975580464244034.
+  const double certified_errors[3] = {0.10606231481729753, 0.3410684695250667,
+                                      0.029975580464244034};
+  ASSERT_EQ(summary.standard_errors.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(LogRelativeError(summary.standard_errors[i], certified_errors[i]), 5.0)
+        << "standard error " << i << " = " << summary.standard_errors[i];
+  }
   // Strictly below the grid's best cell, by 0.53 %.
   EXPECT_LT(summary.chi2, kGridChi2);
   EXPECT_NEAR((kGridChi2 - summary.chi2) / kGridChi2, 0.00532, 0.00002);

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include <ceres/covariance.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -53,6 +54,29 @@ std::vector<bool> FixedMask(const FitOptions& options, int num_parameters) {
   std::vector<bool> fixed(static_cast<size_t>(num_parameters), false);
   for (int index : options.fixed) fixed[static_cast<size_t>(index)] = true;
   return fixed;
+}
+
+// σ_i = sqrt([(JᵀJ)⁻¹]_ii · χ²/(n − k)) from Ceres' covariance at `params`.
+// Compressed residual blocks give the same JᵀJ as the full ones.
+std::vector<double> StandardErrors(const FitSummary& summary, ceres::Problem* problem,
+                                   const double* params) {
+  const int64_t dof = summary.num_rows - summary.num_free_parameters;
+  if (dof <= 0) return {};
+  ceres::Covariance::Options options;
+  ceres::Covariance covariance(options);
+  const std::vector<std::pair<const double*, const double*>> blocks = {{params, params}};
+  if (!covariance.Compute(blocks, problem)) return {};
+  const int n = static_cast<int>(summary.parameters.size());
+  std::vector<double> matrix(static_cast<size_t>(n) * static_cast<size_t>(n));
+  if (!covariance.GetCovarianceBlock(params, params, matrix.data())) return {};
+  const double scale = summary.chi2 / static_cast<double>(dof);
+  std::vector<double> errors(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double variance = matrix[static_cast<size_t>(i * n + i)] * scale;
+    if (!std::isfinite(variance) || variance < 0.0) return {};
+    errors[static_cast<size_t>(i)] = std::sqrt(variance);
+  }
+  return errors;
 }
 
 }  // namespace
@@ -147,6 +171,7 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
     problem.SetManifold(params.data(), new ceres::SubsetManifold(n, options.fixed));
   }
   const std::vector<bool> fixed = FixedMask(options, n);
+  summary->fixed = fixed;
   for (int i = 0; options.use_bounds && i < n; ++i) {
     if (fixed[static_cast<size_t>(i)]) continue;
     problem.SetParameterLowerBound(params.data(), i, info.parameters[i].lower);
@@ -173,6 +198,9 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
     return Status::NumericalFailure("fit: the result is not finite (" + summary->message + ")");
   }
   summary->converged = ceres_summary.termination_type == ceres::CONVERGENCE;
+  if (options.compute_standard_errors) {
+    summary->standard_errors = StandardErrors(*summary, &problem, params.data());
+  }
   return Status::Ok();
 }
 
@@ -190,7 +218,13 @@ std::string FitSummary::FullReport(const ModelInfo& model) const {
       << ", converged: " << (converged ? "yes" : "no") << "\n";
   out << "Ceres: " << message << "\n";
   for (int i = 0; i < model.num_parameters(); ++i) {
-    out << "  " << model.parameters[i].name << " = " << FormatShortest(parameters[i]) << "\n";
+    out << "  " << model.parameters[i].name << " = " << FormatShortest(parameters[i]);
+    if (fixed[static_cast<size_t>(i)]) {
+      out << " (fixed)";
+    } else if (!standard_errors.empty()) {
+      out << " +/- " << standard_errors[static_cast<size_t>(i)];
+    }
+    out << "\n";
   }
   out << "RMS error " << stats.rms << ", max |error| " << stats.max_abs_error << "\n";
   return out.str();

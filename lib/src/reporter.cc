@@ -20,9 +20,13 @@ std::string Printf(const char* format, double value) {
   return buffer;
 }
 
-Json ParametersJson(const ModelInfo& model, const std::vector<double>& values) {
+// {NAME: value}, leaving out the parameters `skip` marks.
+Json ParametersJson(const ModelInfo& model, const std::vector<double>& values,
+                    const std::vector<bool>& skip = {}) {
   Json params = Json::object();
-  for (int i = 0; i < model.num_parameters(); ++i) params[model.parameters[i].name] = values[i];
+  for (int i = 0; i < model.num_parameters(); ++i) {
+    if (skip.empty() || !skip[static_cast<size_t>(i)]) params[model.parameters[i].name] = values[i];
+  }
   return params;
 }
 
@@ -45,18 +49,22 @@ Json GridJson(const ModelInfo& model, const GridSearchSummary& grid) {
 }
 
 Json FitJson(const ModelInfo& model, const FitSummary& fit) {
-  return {{"params", ParametersJson(model, fit.parameters)},
-          {"chi2", fit.chi2},
-          {"rms", fit.stats.rms},
-          {"max_abs_error", fit.stats.max_abs_error},
-          {"max_percent_error_near_peak", fit.stats.max_percent_error_near_peak},
-          {"initial_chi2", fit.initial_chi2},
-          {"iterations", fit.iterations},
-          {"converged", fit.converged},
-          {"termination", fit.termination},
-          {"message", fit.message},
-          {"free_parameters", fit.num_free_parameters},
-          {"seconds", fit.seconds}};
+  Json json = {{"params", ParametersJson(model, fit.parameters)},
+               {"chi2", fit.chi2},
+               {"rms", fit.stats.rms},
+               {"max_abs_error", fit.stats.max_abs_error},
+               {"max_percent_error_near_peak", fit.stats.max_percent_error_near_peak},
+               {"initial_chi2", fit.initial_chi2},
+               {"iterations", fit.iterations},
+               {"converged", fit.converged},
+               {"termination", fit.termination},
+               {"message", fit.message},
+               {"free_parameters", fit.num_free_parameters},
+               {"seconds", fit.seconds}};
+  if (!fit.standard_errors.empty()) {
+    json["standard_errors"] = ParametersJson(model, fit.standard_errors, fit.fixed);
+  }
+  return json;
 }
 
 // One row of the report: a label and its text for each half present.
@@ -77,7 +85,13 @@ std::vector<Row> Rows(const RunReport& report) {
   };
   for (int i = 0; i < model.num_parameters(); ++i) {
     add(model.parameters[i].name, [&] { return FormatShortest(grid->parameters[i]); },
-        [&] { return Printf("%.10g", fit->parameters[i]); });
+        [&] {
+          const std::string value = Printf("%.10g", fit->parameters[i]);
+          if (fit->fixed[i]) return value + " (fixed)";
+          return fit->standard_errors.empty()
+                     ? value
+                     : value + " +/- " + Printf("%.3g", fit->standard_errors[i]);
+        });
   }
   const std::string unit = model.output.unit;
   add("chi-square [" + unit + "^2]", [&] { return Printf("%.6g", grid->chi2); },

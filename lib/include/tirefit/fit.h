@@ -42,6 +42,9 @@ struct FitOptions {
   double parameter_tolerance = 1e-14;
   /// Threads for residual and Jacobian evaluation; 0 uses every core.
   int num_threads = 0;
+  /// Estimate the parameters' standard errors at the optimum (see
+  /// FitSummary::standard_errors).
+  bool compute_standard_errors = true;
 
   bool IsValid(const ModelInfo& model, std::string* error) const;
 };
@@ -51,6 +54,11 @@ struct FitSummary {
   double initial_chi2 = 0.0;
   double chi2 = 0.0;
   ResidualStats stats;
+  /// Standard errors of the parameters, σ_i = sqrt([(JᵀJ)⁻¹]_ii · χ²/(n − k))
+  /// at the optimum, n rows and k free parameters (0 for fixed ones); the
+  /// usual linearised estimate, which ignores bounds. Empty when not asked
+  /// for, when n = k, or when JᵀJ is singular there.
+  std::vector<double> standard_errors;
   int iterations = 0;
   std::string termination;  ///< Ceres' termination type, e.g. "CONVERGENCE".
   std::string message;      ///< Ceres' message.
@@ -58,6 +66,7 @@ struct FitSummary {
   double seconds = 0.0;
   int64_t num_rows = 0;
   int num_free_parameters = 0;
+  std::vector<bool> fixed;  ///< Per parameter (model order): held at its start.
 
   std::string BriefReport() const;
   std::string FullReport(const ModelInfo& model) const;
