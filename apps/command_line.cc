@@ -56,7 +56,7 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
       return Usage(command, "unknown flag --" + name);
     }
     if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
-      return Usage(command, "invalid value '" + value + "' for --" + name + " (a " + info.type +
+      return Usage(command, "invalid value '" + value + "' for --" + name + " (type " + info.type +
                                 ")");
     }
   }

@@ -39,7 +39,9 @@ const Command kCommands[] = {
      {TIREFIT_DATA_FLAGS, "grid", "start", "threads", "progress", TIREFIT_OUTPUT_FLAGS},
      &RunGrid},
     {"fit",
-     "Fits the model to the data by Ceres least squares (auto-diff residuals), from --start.",
+     "Fits the model to the data by Ceres least squares from --start (the Magic Trick with its "
+     "analytic SIMD kernel, other models with auto-diff residuals) and reports the parameters "
+     "with standard errors.",
      "tirefit fit [--data=CSV] [--model=NAME] [--start=NAME=v,...] [--fix=NAME,...] [flags]",
      {TIREFIT_DATA_FLAGS, "start", TIREFIT_FIT_FLAGS, "threads", TIREFIT_OUTPUT_FLAGS},
      &RunFit},

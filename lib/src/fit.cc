@@ -192,8 +192,6 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   summary->message = ceres_summary.message;
   summary->stats = ComputeResidualStats(model, params, data);
   summary->chi2 = summary->stats.chi2;
-  summary->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!AllFinite(params) || !std::isfinite(summary->chi2)) {
     return Status::NumericalFailure("fit: the result is not finite (" + summary->message + ")");
   }
@@ -201,6 +199,8 @@ Status Fit(const Model& model, const FitData& data, const FitOptions& options,
   if (options.compute_standard_errors) {
     summary->standard_errors = StandardErrors(*summary, &problem, params.data());
   }
+  summary->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return Status::Ok();
 }
 

@@ -31,9 +31,11 @@ struct ResidualOptions {
   int rows_per_block = 4096;
   Derivatives derivatives = Derivatives::kAnalytic;
   /// Replace each block's n residuals by k + 1 that give the same cost,
-  /// gradient and Gauss-Newton Hessian (the block's QR factor; see
-  /// lib/src/compressed_block_cost.h), so that Ceres' linear algebra scales
-  /// with the number of blocks, not rows. Off: every row is a residual.
+  /// gradient and Gauss-Newton Hessian (R with RᵀR = JᵀJ: Householder QR of
+  /// J for auto-diff blocks, Cholesky of the summed JᵀJ in the Magic Trick's
+  /// kernel; see lib/src/compressed_block_cost.h), so that Ceres' linear
+  /// algebra scales with the number of blocks, not rows. Off: every row is a
+  /// residual.
   bool compress_blocks = true;
 };
 
