@@ -2,7 +2,12 @@
 
 #include <sys/stat.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <benchmark/benchmark.h>
+#include <fast_float/fast_float.h>
 
 #include "bench_data.h"
 
@@ -32,7 +37,39 @@ void ReadCsvFile(benchmark::State& state, const std::string& name) {
   state.counters["peak_rss_mb_added"] = (PeakRssBytes() - before) / 1e6;
 }
 
+// The ceiling for ReadCsv: fast_float alone on the file's numbers, their
+// cells found beforehand (no checks, no columns, one thread).
+void FastFloatOnly(benchmark::State& state, const std::string& name) {
+  std::string text;
+  if (!ReadFileToString(DataPath(name), &text).ok()) {
+    state.SkipWithError("missing data (run bench/run.sh)");
+    return;
+  }
+  std::vector<std::pair<size_t, size_t>> cells;
+  size_t begin = text.find('\n') + 1;
+  for (size_t i = begin; i < text.size(); ++i) {
+    if (text[i] == ',' || text[i] == '\n') {
+      cells.emplace_back(begin, i);
+      begin = i + 1;
+    }
+  }
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const auto& [first, last] : cells) {
+      double value = 0.0;
+      fast_float::from_chars(text.data() + first, text.data() + last, value);
+      sum += value;
+    }
+    benchmark::DoNotOptimize(&sum);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.counters["ns_per_number"] = benchmark::Counter(
+      static_cast<double>(cells.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                             benchmark::Counter::kInvert);
+}
+
 BENCHMARK_CAPTURE(ReadCsvFile, beckman_1m, "beckman-1m")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FastFloatOnly, beckman_1m, "beckman-1m")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tirefit::bench

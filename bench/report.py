@@ -108,6 +108,11 @@ def main():
         "loadtxt %.0f MB/s" % loadtxt["mb_per_s"], "%.1fx" % (mb_s / loadtxt["mb_per_s"]),
         ">= 200 MB/s and >= 10x loadtxt", mb_s >= 200 and mb_s / loadtxt["mb_per_s"] >= 10)
 
+    ceiling = find(runs, "FastFloatOnly/beckman_1m")
+    row("ingest: fast_float alone, one thread", "%.0f MB/s, %.1f ns/number" % (
+        ceiling["bytes_per_second"] / 1e6, ceiling["ns_per_number"] * 1e9), "-", "-",
+        "(ceiling, information)", True)
+
     widths = [max(len(str(r[i])) for r in rows + [("benchmark", "tirefit", "peer", "ratio", "target", "")])
               for i in range(6)]
     header = ("benchmark", "tirefit", "peer", "ratio", "target", "")
