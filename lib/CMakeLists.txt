@@ -40,7 +40,7 @@ target_link_libraries(tirefit
 set_target_properties(tirefit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The SIMD loops call glibc's libmvec exp/log (see src/magic_trick_simd.cc).
 set_source_files_properties(src/magic_trick_simd.cc PROPERTIES
-  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 target_link_libraries(tirefit PRIVATE mvec)
 
 install(TARGETS tirefit EXPORT tirefitTargets

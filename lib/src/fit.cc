@@ -72,7 +72,7 @@ std::vector<double> StandardErrors(const FitSummary& summary, ceres::Problem* pr
   const double scale = summary.chi2 / static_cast<double>(dof);
   std::vector<double> errors(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const double variance = matrix[static_cast<size_t>(i * n + i)] * scale;
+    const double variance = matrix[static_cast<size_t>(i) * static_cast<size_t>(n + 1)] * scale;
     if (!std::isfinite(variance) || variance < 0.0) return {};
     errors[static_cast<size_t>(i)] = std::sqrt(variance);
   }

@@ -14,6 +14,7 @@
 #include "magic_trick_simd.h"
 
 #include <cmath>
+#include <cstddef>
 
 extern "C" {
 __attribute__((simd("notinbranch"))) double exp(double) noexcept;
@@ -59,10 +60,11 @@ void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, 
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     const Row row = EvaluateRow(abs_x[i], w[i], y[i], abs_a, p_over_a, b, p);
+    double* jacobian_row = jacobian + 3 * static_cast<std::ptrdiff_t>(i);
     r[i] = row.r;
-    jacobian[3 * i] = row.ja;
-    jacobian[3 * i + 1] = row.jb;
-    jacobian[3 * i + 2] = row.jp;
+    jacobian_row[0] = row.ja;
+    jacobian_row[1] = row.jb;
+    jacobian_row[2] = row.jp;
   }
 }
 
