@@ -127,6 +127,11 @@ TEST(MagicTrickKernel, GridSearchMatchesThePlainSearch) {
   fixed_b.axes = {{0, {8.0, 11.0, 0.1}}, {2, {2.0, 2.8, 0.05}}};
   fixed_b.fixed_values = {0.0, 30.6, 0.0};
   ExpectSameSearch("magic-trick", beckman, fixed_b);
+  // P through 0 and below (|u|^0 = 1, |u|^-1 = 1/|u|, and AbsPow's 0 at
+  // u = 0), A through 0.
+  GridSearchOptions odd_exponents;
+  odd_exponents.axes = {{0, {0.0, 12.0, 1.5}}, {2, {-1.0, 3.0, 0.5}}, {1, {28.0, 32.0, 1.0}}};
+  ExpectSameSearch("magic-trick", beckman, odd_exponents);
   GridSearchOptions only_b;
   only_b.axes = {{1, {20.0, 40.0, 0.01}}};
   only_b.fixed_values = {9.5, 0.0, 2.4};
