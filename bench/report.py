@@ -108,6 +108,12 @@ def main():
         "loadtxt %.0f MB/s" % loadtxt["mb_per_s"], "%.1fx" % (mb_s / loadtxt["mb_per_s"]),
         ">= 200 MB/s and >= 10x loadtxt", mb_s >= 200 and mb_s / loadtxt["mb_per_s"] >= 10)
 
+    pandas = [r for r in peers if r.get("bench") == "ingest" and r.get("reader") == "pandas"
+              and "mb_per_s" in r]
+    if pandas:
+        row("ingest, against pandas.read_csv", "%.0f MB/s" % mb_s,
+            "pandas %.0f MB/s" % pandas[0]["mb_per_s"], "%.1fx" % (mb_s / pandas[0]["mb_per_s"]),
+            "(information)", True)
     ceiling = find(runs, "FastFloatOnly/beckman_1m")
     row("ingest: fast_float alone, one thread", "%.0f MB/s, %.1f ns/number" % (
         ceiling["bytes_per_second"] / 1e6, ceiling["ns_per_number"] * 1e9), "-", "-",

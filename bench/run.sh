@@ -11,6 +11,12 @@ build="$root/build-bench"
 out="$build/results"
 data="$build/data"
 "$root/tools/setup.sh"
+# pandas is a peer only here, not a dependency of the build or the tests.
+if ! dpkg-query -W -f='${Status}' python3-pandas 2>/dev/null | grep -q "install ok installed"; then
+  sudo=(); if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    python3-pandas >/dev/null
+fi
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTIREFIT_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" >/dev/null
 mkdir -p "$out" "$data"
