@@ -10,10 +10,10 @@ build="$root/build-fuzz"
 "$root/tools/setup.sh"
 CXX=clang++ CC=clang cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTIREFIT_FUZZ=ON -DTIREFIT_BUILD_TESTS=OFF -DTIREFIT_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" --target csv_fuzzer spec_fuzzer
+cmake --build "$build" --target csv_fuzzer spec_fuzzer number_fuzzer
 
 corpus="$build/corpus"
-mkdir -p "$corpus/csv" "$corpus/spec"
+mkdir -p "$corpus/csv" "$corpus/spec" "$corpus/number"
 # Inputs that once failed, kept as seeds.
 cp "$root"/tests/fuzz/corpus/csv/* "$corpus/csv/"
 head -c 2000 "$root/datasets/beckman-ferrari-fx.csv" > "$corpus/csv/beckman-head.csv"
@@ -22,9 +22,12 @@ printf 'a,b\n1,2\n\n3,4\n' > "$corpus/csv/blank.csv"
 printf 'A=9.5:9.75:0.125,B=30.5:31.5:0.125,P=2.25:2.5:0.125' > "$corpus/spec/grid"
 printf 'b0=1.65,b2=1688,b4=229' > "$corpus/spec/start"
 printf 'x:slip_ratio,fz:FZ,y:fx' > "$corpus/spec/columns"
+for number in -581.997162746031 +.5e-3 1. 1e309 1e-400 0x10 inf nan 1e 12345678901234567890123; do
+  printf '%s' "$number" > "$corpus/number/$number"
+done
 
 cd "$build"
-for fuzzer in csv_fuzzer spec_fuzzer; do
+for fuzzer in csv_fuzzer spec_fuzzer number_fuzzer; do
   dir=${fuzzer%_fuzzer}
   echo "fuzzing $fuzzer for ${seconds}s"
   status=0

@@ -111,13 +111,11 @@ class CsvScanner {
   bool TryNumberCell(double* value, bool* last) {
     size_t p = pos_;
     while (p < end_ && IsBlank(text_[p])) ++p;
-    const char* begin = text_.data() + p;
-    const char* stop = PlainNumberEnd(begin, text_.data() + end_);
-    if (stop == begin) return false;
+    const char* stop = ReadPlainNumberPrefix(text_.data() + p, text_.data() + end_, value);
+    if (stop == nullptr) return false;
     size_t q = static_cast<size_t>(stop - text_.data());
     while (q < end_ && IsBlank(text_[q])) ++q;
     if (q < end_ && text_[q] != ',' && !IsLineEnd(text_[q])) return false;
-    if (ConvertPlainNumber(begin, stop, value) != NumberError::kNone) return false;
     pos_ = q;
     EndField(last);
     return true;

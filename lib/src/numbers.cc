@@ -52,6 +52,14 @@ NumberError ParsePlainNumber(const char* begin, const char* end, double* value) 
   return ConvertPlainNumber(begin, end, value);
 }
 
+const char* ReadPlainNumberPrefix(const char* begin, const char* end, double* value) {
+  const char* number = begin;
+  if (end - number >= 2 && number[0] == '+' && (IsDigit(number[1]) || number[1] == '.')) ++number;
+  const auto [ptr, ec] = fast_float::from_chars(number, end, *value);
+  if (ec != std::errc() || ptr == number || !std::isfinite(*value)) return nullptr;
+  return ptr;
+}
+
 NumberError ConvertPlainNumber(const char* begin, const char* end, double* value) {
   if (*begin == '+') ++begin;  // from_chars takes no plus sign
   const auto [ptr, ec] = fast_float::from_chars(begin, end, *value);
