@@ -10,12 +10,17 @@ import sys
 
 
 def load_tirefit(directory):
+    """The fastest repetition of each benchmark (name without the
+    repetition suffix), with its counters."""
     runs = {}
     for path in glob.glob(os.path.join(directory, "*.json")):
         with open(path) as f:
             for b in json.load(f)["benchmarks"]:
-                if b.get("run_type", "iteration") == "iteration":
-                    runs[b["name"]] = b
+                if b.get("run_type", "iteration") != "iteration":
+                    continue
+                name = b.get("run_name", b["name"])
+                if name not in runs or b["real_time"] < runs[name]["real_time"]:
+                    runs[name] = b
     return runs
 
 

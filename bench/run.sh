@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every benchmark with its scipy/numpy peer, in one run:
-#   bench/run.sh            (about 3 minutes on 2 cores)
+#   bench/run.sh            (about 4 minutes on 2 cores)
 # Builds tirefit (Release) in build-bench/, makes the data with `tirefit
 # synth`, runs the Google Benchmark binaries and bench/peers/peers.py on the
 # same files and starts, and prints tirefit/peer ratios against the targets
@@ -29,8 +29,10 @@ cp "$root/datasets/beckman-ferrari-fx.csv" "$data/beckman-336.csv"
 export TIREFIT_BENCH_DATA="$data"
 
 echo "tirefit benchmarks ..." >&2
+# Five repetitions each; the report takes the fastest, as it takes the best
+# of the peers' repetitions.
 run_benchmark() {  # binary filter output
-  "$build/bench/$1" --benchmark_filter="$2" --benchmark_format=json \
+  "$build/bench/$1" --benchmark_filter="$2" --benchmark_repetitions=5 --benchmark_format=json \
     --benchmark_out="$out/$3.json" --benchmark_out_format=json >/dev/null 2>&1
 }
 run_benchmark grid_benchmark . grid
