@@ -71,6 +71,12 @@ int Main(int argc, char** argv) {
   }
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
+    for (const Command& command : kCommands) {  // "tirefit help fit"
+      if (argc > 2 && argv[2] == std::string(command.name)) {
+        std::fputs(CommandHelp(command).c_str(), stdout);
+        return 0;
+      }
+    }
     PrintUsage(stdout);
     return 0;
   }

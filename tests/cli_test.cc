@@ -300,6 +300,11 @@ TEST_F(CliTest, TopLevelHelpAndNoArguments) {
   for (const char* name : {"compare", "grid", "fit", "synth"}) {
     EXPECT_THAT(help.out, HasSubstr(std::string("\n  ") + name + " "));
   }
+  // "tirefit help COMMAND" is that command's --help.
+  const Result help_fit = Run({"help", "fit"});
+  EXPECT_EQ(help_fit.exit_code, 0);
+  EXPECT_EQ(help_fit.out, Run({"fit", "--help"}).out);
+  EXPECT_THAT(help_fit.out, StartsWith("usage: tirefit fit"));
   const Result none = Run({});
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_THAT(none.err, StartsWith("usage: tirefit COMMAND"));
