@@ -549,6 +549,18 @@ TEST_F(CliTest, FitThatDoesNotConvergeExitsOne) {
   EXPECT_THAT(result.out, HasSubstr("no (NO_CONVERGENCE)"));
 }
 
+TEST_F(CliTest, JsonOfAPathThatIsNotUtf8) {
+  // File names are bytes; JSON is UTF-8. The report must not throw (it did:
+  // nlohmann's type_error 316 escaped and aborted the process).
+  const std::string path = dir_ + "/\xff-rig.csv";
+  std::ifstream bundled(std::string(TIREFIT_DATASETS_DIR) + "/beckman-ferrari-fx.csv");
+  std::ofstream(path) << bundled.rdbuf();
+  const Result result = Run({"fit", "--data=" + path, "--format=json"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  const Json json = Json::parse(result.out);
+  EXPECT_EQ(json["data"]["path"].get<std::string>(), dir_ + "/\xEF\xBF\xBD-rig.csv");
+}
+
 TEST_F(CliTest, NonFiniteStartExitsOneInOneLine) {
   // b2 = 0 makes D = 0 and B = BCD/(C·D) infinite: the Pac89 model is NaN at
   // every row. Ceres' screenful of glog warnings about it must not reach the

@@ -167,7 +167,9 @@ std::string JsonReporter::Format(const RunReport& report) const {
                                   : FitJson(*report.model, *report.fit);
     for (const auto& item : half.items()) json[item.key()] = item.value();
   }
-  return json.dump(2) + "\n";
+  // A path need not be UTF-8; JSON must be. Invalid bytes become U+FFFD
+  // instead of an exception.
+  return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 std::string CsvReporter::Format(const RunReport& report) const {
