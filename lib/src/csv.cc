@@ -346,8 +346,11 @@ Status ParseCsv(const std::string& text, const std::string& source, Dataset* dat
   for (int t = 1; t < threads; ++t) {
     first_lines.push_back(first_lines.back() + CountLineEnds(text, cuts[t - 1], cuts[t]));
   }
-  // A row is at least "0,0,...\n": two bytes a column.
-  const size_t expected_rows = bytes / threads / (2 * names.size()) + 1;
+  // A row is at least "0,0,...\n": two bytes a column. Reserving more than
+  // 4 M rows a column up front only risks the allocation on huge files; the
+  // columns grow past it as needed.
+  const size_t expected_rows =
+      std::min<size_t>(bytes / threads / (2 * names.size()) + 1, size_t{1} << 22);
   std::vector<Slice> slices(static_cast<size_t>(threads));
   ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
     slices[static_cast<size_t>(t)] =
