@@ -38,6 +38,17 @@ std::string Quote(std::string_view text) {
   return "'" + shown + "'";
 }
 
+// "source:line:column: what", the form of every refusal.
+Status LocatedError(const std::string& source, int64_t line, int64_t column,
+                    const std::string& what) {
+  return Status::InvalidInput(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                              ": " + what);
+}
+
+Status BlankLineError(const std::string& source, int64_t line) {
+  return LocatedError(source, line, 1, "blank line between data rows");
+}
+
 // One cell of a line: its text (unquoted) and where it started.
 struct Field {
   std::string_view text;
@@ -72,8 +83,7 @@ class CsvScanner {
   }
 
   Status Error(int64_t column, const std::string& what) const {
-    return Status::InvalidInput(source_ + ":" + std::to_string(line_) + ":" +
-                                std::to_string(column) + ": " + what);
+    return LocatedError(source_, line_, column, what);
   }
 
   // Reads the next field of the current line into `field`. Sets `*last` when
@@ -296,8 +306,7 @@ Slice ReadSlice(const std::string& text, const std::string& source, size_t begin
       continue;
     }
     if (slice.trailing_blank >= 0) {
-      slice.status = CsvScanner(text, source, 0, 0, slice.trailing_blank)
-                         .Error(1, "blank line between data rows");
+      slice.status = BlankLineError(source, slice.trailing_blank);
       return slice;
     }
     slice.has_content = true;
@@ -324,7 +333,7 @@ constexpr size_t kMinBytesPerSlice = 1 << 20;
 Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset) {
   const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 BOM
   CsvScanner header(text, source, start, text.size(), 1);
-  if (header.RestIsBlank()) return Status::InvalidInput(source + ":1:1: file is empty");
+  if (header.RestIsBlank()) return LocatedError(source, 1, 1, "file is empty");
   std::vector<std::string> names;
   Status status = ReadHeader(&header, &names);
   if (!status.ok()) return status;
@@ -361,7 +370,7 @@ Status ParseCsv(const std::string& text, const std::string& source, Dataset* dat
   size_t rows = 0;
   for (const Slice& slice : slices) {
     if (pending_blank >= 0 && slice.has_content) {
-      return CsvScanner(text, source, 0, 0, pending_blank).Error(1, "blank line between data rows");
+      return BlankLineError(source, pending_blank);
     }
     if (!slice.status.ok()) return slice.status;
     if (slice.has_content || pending_blank < 0) {
@@ -369,7 +378,7 @@ Status ParseCsv(const std::string& text, const std::string& source, Dataset* dat
     }
     rows += slice.columns[0].size();
   }
-  if (rows == 0) return Status::InvalidInput(source + ":2:1: no data rows after the header");
+  if (rows == 0) return LocatedError(source, 2, 1, "no data rows after the header");
   *dataset = Dataset(source, 2);
   for (size_t j = 0; j < names.size(); ++j) {
     std::vector<double> column = std::move(slices[0].columns[j]);
