@@ -9,40 +9,12 @@
 namespace tirefit::cli {
 namespace {
 
-// Beckman's Do[..., {s, -0.2, 0.2, 0.02}, {f, 1, 8000, 500}].
-constexpr char kBeckmanSlips[] = "-0.2:0.2:0.02";
-constexpr char kBeckmanLoads[] = "1:8000:500";
-
-// Input ranges from --ranges=VAR=lo:hi:step,...; unnamed inputs take
-// Beckman's ranges.
-Status ParseInputRanges(const ModelInfo& model, std::vector<Range>* ranges) {
-  std::vector<std::string> specs(model.inputs.size());
-  for (size_t k = 0; k < model.inputs.size(); ++k) {
-    specs[k] = model.inputs[k].name == "fz" ? kBeckmanLoads : kBeckmanSlips;
+// Unnamed inputs take Beckman's Do[..., {s, -0.2, 0.2, 0.02}, {f, 1, 8000, 500}].
+Status InputRanges(const ModelInfo& model, std::vector<Range>* ranges) {
+  for (const VariableInfo& input : model.inputs) {
+    ranges->push_back(input.name == "fz" ? Range{1.0, 8000.0, 500.0} : Range{-0.2, 0.2, 0.02});
   }
-  std::vector<bool> seen(model.inputs.size(), false);
-  std::string rest = FLAGS_ranges;
-  while (!rest.empty()) {
-    const size_t comma = rest.find(',');
-    const std::string item = rest.substr(0, comma);
-    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
-    const size_t equals = item.find('=');
-    size_t k = 0;
-    while (k < model.inputs.size() && model.inputs[k].name != item.substr(0, equals)) ++k;
-    if (equals == std::string::npos || k == model.inputs.size()) {
-      return Status::InvalidInput("--ranges: '" + item + "' is not VAR=lo:hi:step for an input of " +
-                                  model.name);
-    }
-    if (seen[k]) return Status::InvalidInput("--ranges: input '" + model.inputs[k].name + "' given twice");
-    seen[k] = true;
-    specs[k] = item.substr(equals + 1);
-  }
-  ranges->resize(specs.size());
-  for (size_t k = 0; k < specs.size(); ++k) {
-    Status status = ParseRange(specs[k], "--ranges " + model.inputs[k].name, &(*ranges)[k]);
-    if (!status.ok()) return status;
-  }
-  return Status::Ok();
+  return ParseInputRanges(FLAGS_ranges, "--ranges", model, ranges);
 }
 
 // Output column names: the model's defaults, renamed by --columns.
@@ -71,7 +43,7 @@ int RunSynth() {
   options.noise = FLAGS_noise;
   options.seed = FLAGS_seed;
   status = ParseParameterValues(FLAGS_params, "--params", info, &options.parameters);
-  if (status.ok()) status = ParseInputRanges(info, &options.inputs);
+  if (status.ok()) status = InputRanges(info, &options.inputs);
   if (status.ok()) status = ColumnNames(info, &options.column_names);
   if (status.ok() && FLAGS_out.empty()) status = Status::InvalidInput("--out: required (a CSV path, or - for stdout)");
   if (status.ok() && !(FLAGS_noise >= 0.0)) status = Status::InvalidInput("--noise: must be >= 0");

@@ -242,3 +242,31 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace tirefit
+
+namespace tirefit {
+namespace {
+
+TEST(ParseInputRanges, OverwritesNamedInputsOnly) {
+  const ModelInfo& model = FindModel("pac89-fx")->info();
+  std::vector<Range> ranges = {{-0.2, 0.2, 0.02}, {1.0, 8000.0, 500.0}};
+  ASSERT_TRUE(ParseInputRanges("fz=0.125:7500:0.125", "--ranges", model, &ranges).ok());
+  EXPECT_EQ(ranges[0].lo, -0.2);  // x keeps its default
+  EXPECT_EQ(ranges[1].hi, 7500.0);
+  EXPECT_EQ(ranges[1].size(), 60000);
+}
+
+TEST(ParseInputRanges, ErrorsNameTheFlagAndChangeNothing) {
+  const ModelInfo& model = FindModel("pac89-fx")->info();
+  const std::vector<Range> defaults = {{-0.2, 0.2, 0.02}, {1.0, 8000.0, 500.0}};
+  for (const char* spec : {"q=1", "x", "x=1:0:1", "x=0:1:0.5,x=1", "x=0:1:0.5,fz=nan"}) {
+    std::vector<Range> ranges = defaults;
+    const Status status = ParseInputRanges(spec, "--ranges", model, &ranges);
+    EXPECT_EQ(status.code(), StatusCode::kInvalidInput) << spec;
+    EXPECT_EQ(status.message().rfind("--ranges", 0), 0u) << status.message();
+    EXPECT_EQ(ranges[0].hi, defaults[0].hi) << spec;
+    EXPECT_EQ(ranges[1].hi, defaults[1].hi) << spec;
+  }
+}
+
+}  // namespace
+}  // namespace tirefit

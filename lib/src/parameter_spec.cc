@@ -29,7 +29,36 @@ Status DuplicateError(const std::string& flag, const ModelInfo& model, int index
                               "' given twice");
 }
 
+int FindInput(const ModelInfo& model, const std::string& name) {
+  for (int k = 0; k < model.num_inputs(); ++k) {
+    if (model.inputs[k].name == name) return k;
+  }
+  return -1;
+}
+
 }  // namespace
+
+Status ParseInputRanges(const std::string& spec, const std::string& flag, const ModelInfo& model,
+                        std::vector<Range>* ranges) {
+  std::set<int> seen;
+  std::vector<Range> parsed = *ranges;
+  for (const std::string& item : SplitList(spec)) {
+    const size_t equals = item.find('=');
+    const int k = equals == std::string::npos ? -1 : FindInput(model, item.substr(0, equals));
+    if (k < 0) {
+      return Status::InvalidInput(flag + ": '" + item + "' is not VAR=lo:hi:step for an input of " +
+                                  model.name);
+    }
+    if (!seen.insert(k).second) {
+      return Status::InvalidInput(flag + ": input '" + model.inputs[k].name + "' given twice");
+    }
+    Status status = ParseRange(item.substr(equals + 1), flag + " " + model.inputs[k].name,
+                               &parsed[static_cast<size_t>(k)]);
+    if (!status.ok()) return status;
+  }
+  *ranges = std::move(parsed);
+  return Status::Ok();
+}
 
 Status ParseParameterValues(const std::string& spec, const std::string& flag,
                             const ModelInfo& model, std::vector<double>* values) {

@@ -31,6 +31,12 @@ struct GridAxis {
 Status ParseGridAxes(const std::string& spec, const std::string& flag, const ModelInfo& model,
                      std::vector<GridAxis>* axes);
 
+/// Parses "VAR=lo:hi:step,VAR=lo:hi:step" (the synth --ranges flag) and
+/// overwrites the ranges of the named inputs in `ranges` (one per model
+/// input, holding the defaults); on an error `ranges` is left as it was.
+Status ParseInputRanges(const std::string& spec, const std::string& flag, const ModelInfo& model,
+                        std::vector<Range>* ranges);
+
 }  // namespace tirefit
 
 #endif  // TIREFIT_PARAMETER_SPEC_H_
