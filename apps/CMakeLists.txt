@@ -1,6 +1,7 @@
 add_executable(tirefit_cli
   command_line.cc
   compare_command.cc
+  console.cc
   conditioning.cc
   eval_command.cc
   fit_command.cc
@@ -10,6 +11,7 @@ add_executable(tirefit_cli
   info_command.cc
   main.cc
   pipeline.cc
+  settings.cc
   synth_command.cc
   weighting.cc
 )

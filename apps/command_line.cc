@@ -189,9 +189,4 @@ int ExitCode(const Status& status) {
   return 1;
 }
 
-int Fail(const Status& status) {
-  std::fprintf(stderr, "tirefit: %s\n", status.message().c_str());
-  return ExitCode(status);
-}
-
 }  // namespace tirefit::cli

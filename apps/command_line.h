@@ -7,6 +7,10 @@
 #include "tirefit/status.h"
 
 namespace tirefit::cli {
+struct Run;
+}  // namespace tirefit::cli
+
+namespace tirefit::cli {
 
 /// A flag a subcommand takes, with what it means there when that differs
 /// from the flag's own description (its meaning in most commands).
@@ -22,7 +26,7 @@ struct Command {
   const char* summary;
   const char* usage;
   std::vector<FlagUse> flags;
-  int (*run)();
+  int (*run)(const Run& run);
 };
 
 /// Sets the gflags of `command` from argv[first..]: "--name=value" (a dash
@@ -40,9 +44,6 @@ std::string CommandHelp(const Command& command);
 /// Maps a Status to the CLI's exit code: 0 ok, 2 bad input or usage, 1 a
 /// numerical failure.
 int ExitCode(const Status& status);
-
-/// Prints "tirefit: message" on stderr and returns ExitCode(status).
-int Fail(const Status& status);
 
 }  // namespace tirefit::cli
 

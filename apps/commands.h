@@ -2,16 +2,17 @@
 #define TIREFIT_APPS_COMMANDS_H_
 
 #include "command_line.h"
+#include "run.h"
 
 namespace tirefit::cli {
 
-// Each subcommand runs with its flags already set; returns the exit code.
-int RunCompare();
-int RunGrid();
-int RunFit();
-int RunSynth();
-int RunEval();
-int RunInfo();
+// Each subcommand runs with its flags' values; returns the exit code.
+int RunCompare(const Run& run);
+int RunGrid(const Run& run);
+int RunFit(const Run& run);
+int RunSynth(const Run& run);
+int RunEval(const Run& run);
+int RunInfo(const Run& run);
 
 }  // namespace tirefit::cli
 

@@ -5,9 +5,9 @@
 
 namespace tirefit::cli {
 
-Status FilterDataset(Dataset* dataset, std::vector<std::string>* notes) {
+Status FilterDataset(const Run& run, Dataset* dataset, std::vector<std::string>* notes) {
   std::vector<RowRange> ranges;
-  Status status = ParseRowRanges(FLAGS_where, &ranges);
+  Status status = ParseRowRanges(run.flags.where, &ranges);
   if (!status.ok() || ranges.empty()) return status;
   RowFilterSummary summary;
   status = FilterRows(ranges, dataset, &summary);
@@ -18,13 +18,13 @@ Status FilterDataset(Dataset* dataset, std::vector<std::string>* notes) {
   return Status::Ok();
 }
 
-Status MakeBinOptions(BinOptions* options) {
-  return ParseBinTolerances(FLAGS_bin_tolerance, options);
+Status MakeBinOptions(const Run& run, BinOptions* options) {
+  return ParseBinTolerances(run.flags.bin_tolerance, options);
 }
 
-Status DecimateData(Inputs* inputs, std::unique_ptr<Objective>* objective) {
-  if (FLAGS_points_per_bin == 0) return Status::Ok();
-  if (FLAGS_points_per_bin < 0) return Status::InvalidInput("--points-per-bin: must be >= 1");
+Status DecimateData(const Run& run, Inputs* inputs, std::unique_ptr<Objective>* objective) {
+  if (run.flags.points_per_bin == 0) return Status::Ok();
+  if (run.flags.points_per_bin < 0) return Status::InvalidInput("--points-per-bin: must be >= 1");
   const Objective& full = **objective;
   const ModelInfo& info = full.info();
   const std::string& slip = info.channels[static_cast<size_t>(full.channels()[0])].slip_input;
@@ -34,13 +34,13 @@ Status DecimateData(Inputs* inputs, std::unique_ptr<Objective>* objective) {
                                 slip + "' to decimate over");
   }
   const int64_t before = inputs->data.num_rows();
-  TireData decimated = DecimateRows(inputs->data, full.groups(), slip_input, FLAGS_points_per_bin);
+  TireData decimated = DecimateRows(inputs->data, full.groups(), slip_input, run.flags.points_per_bin);
   const ObjectiveOptions options = full.options();
   const int32_t bins = full.groups().count();
   objective->reset();  // it points to the rows about to be replaced
   inputs->data = std::move(decimated);
   inputs->conditioning_notes.push_back(
-      "--points-per-bin=" + std::to_string(FLAGS_points_per_bin) + ": kept " +
+      "--points-per-bin=" + std::to_string(run.flags.points_per_bin) + ": kept " +
       std::to_string(inputs->data.num_rows()) + " of " + std::to_string(before) + " rows (" +
       std::to_string(bins) + (bins == 1 ? " bin" : " bins") + ", spread over " + slip + ")");
   return Objective::Create(*inputs->model, inputs->data, options, objective);

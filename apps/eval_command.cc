@@ -30,38 +30,37 @@ Status OutputDataset(const Inputs& inputs, const Dataset& input,
 
 }  // namespace
 
-int RunEval() {
+int RunEval(const Run& run) {
   Inputs inputs;
-  Status status = LoadModel("", &inputs);
-  if (status.ok() && FLAGS_data.empty()) status = Status::InvalidInput("--data: required (the inputs to evaluate)");
-  if (status.ok() && FLAGS_out.empty()) status = Status::InvalidInput("--out: required (a CSV path, or - for stdout)");
-  if (status.ok()) status = ParseParameterValues(FLAGS_params, "--params", inputs.model->info(), &inputs.values);
+  Status status = LoadModel(run, "", &inputs);
+  if (status.ok() && run.flags.data.empty()) status = Status::InvalidInput("--data: required (the inputs to evaluate)");
+  if (status.ok() && run.flags.out.empty()) status = Status::InvalidInput("--out: required (a CSV path, or - for stdout)");
+  if (status.ok()) status = ParseParameterValues(run.flags.params, "--params", inputs.model->info(), &inputs.values);
   ColumnMap columns;
-  if (status.ok()) status = ParseColumnMap(FLAGS_columns, inputs.model->info(), &columns);
+  if (status.ok()) status = ParseColumnMap(run.flags.columns, inputs.model->info(), &columns);
   Dataset input;
-  if (status.ok()) status = ReadData(FLAGS_data, &input);
-  if (status.ok()) status = FilterDataset(&input, &inputs.conditioning_notes);
+  if (status.ok()) status = ReadData(run, run.flags.data, &input);
+  if (status.ok()) status = FilterDataset(run, &input, &inputs.conditioning_notes);
   if (status.ok()) status = MakeTireData(input, inputs.model->info(), columns, &inputs.data);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   const ModelInfo& info = inputs.model->info();
-  WarnOfLoadsInKilonewtons(info, inputs.data);
+  WarnOfLoadsInKilonewtons(run, info, inputs.data);
   std::vector<std::vector<double>> outputs;
   PreparedInputs prepared;
   status = inputs.model->EvaluateRows(inputs.values, inputs.data, &outputs, &prepared);
   Dataset output;
   if (status.ok()) status = OutputDataset(inputs, input, std::move(outputs), &output);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   const std::string csv = FormatCsv(output);
-  const bool to_stdout = FLAGS_out == "-";
-  const int code = to_stdout ? Emit({}, csv) : Emit({{FLAGS_out, csv}}, "");
+  const bool to_stdout = run.flags.out == "-";
+  const int code = to_stdout ? Emit(run, {}, csv) : Emit(run, {{run.flags.out, csv}}, "");
   if (code != 0) return code;
   // stdout (or --out) is data: what --where removed and what the rows
   // lacked go to stderr.
-  PrintNotes(inputs.conditioning_notes);
-  PrintNotes(InputNotes(info, inputs.data, prepared.clamped));
+  PrintNotes(run, inputs.conditioning_notes);
+  PrintNotes(run, InputNotes(info, inputs.data, prepared.clamped));
   if (!to_stdout) {
-    std::fprintf(stderr, "tirefit: wrote %lld rows to %s\n",
-                 static_cast<long long>(output.num_rows()), FLAGS_out.c_str());
+    run.console.Say("wrote " + std::to_string(output.num_rows()) + " rows to " + run.flags.out);
   }
   return 0;
 }

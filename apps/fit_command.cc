@@ -15,37 +15,37 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Status MakeSeedingOptions(SeedingOptions* seeding) {
-  if (!StringToSeeding(FLAGS_seeding, &seeding->seeding)) {
-    return Status::InvalidInput("--seeding: '" + FLAGS_seeding + "' is not default or none");
+Status MakeSeedingOptions(const Run& run, SeedingOptions* seeding) {
+  if (!StringToSeeding(run.flags.seeding, &seeding->seeding)) {
+    return Status::InvalidInput("--seeding: '" + run.flags.seeding + "' is not default or none");
   }
   return Status::Ok();
 }
 
 // The flags whose values a plan's stages give instead, each by its key.
-Status CheckPlanFlags() {
+Status CheckPlanFlags(const Run& run) {
   const struct {
     const std::string& value;
     const char* flag;
     const char* key;
-  } replaced[] = {{FLAGS_data, "--data", "data"},
-                  {FLAGS_free, "--free", "free"},
-                  {FLAGS_fix, "--fix", "free"},
-                  {FLAGS_channels, "--channels", "channels"},
-                  {FLAGS_columns, "--columns", "columns"},
-                  {FLAGS_where, "--where", "where"}};
+  } replaced[] = {{run.flags.data, "--data", "data"},
+                  {run.flags.free, "--free", "free"},
+                  {run.flags.fix, "--fix", "free"},
+                  {run.flags.channels, "--channels", "channels"},
+                  {run.flags.columns, "--columns", "columns"},
+                  {run.flags.where, "--where", "where"}};
   for (const auto& flag : replaced) {
     if (flag.value.empty()) continue;
     return Status::InvalidInput(std::string(flag.flag) + ": not used with --plan (each stage " +
                                 "gives its \"" + flag.key + "\")");
   }
   const std::pair<const std::string&, const char*> per_fit[] = {
-      {FLAGS_residuals, "--residuals"}, {FLAGS_plot, "--plot"}, {FLAGS_contour, "--contour"},
-      {FLAGS_weights, "--weights"}};
+      {run.flags.residuals, "--residuals"}, {run.flags.plot, "--plot"}, {run.flags.contour, "--contour"},
+      {run.flags.weights, "--weights"}};
   for (const auto& [value, flag] : per_fit) {
     if (!value.empty()) return Status::InvalidInput(std::string(flag) + ": not used with --plan");
   }
-  if (FLAGS_points_per_bin != 0) return Status::InvalidInput("--points-per-bin: not used with --plan");
+  if (run.flags.points_per_bin != 0) return Status::InvalidInput("--points-per-bin: not used with --plan");
   return Status::Ok();
 }
 
@@ -63,7 +63,7 @@ RunReport StageReport(const Inputs& inputs, const StageResult& result) {
 }
 
 // The plan's JSON document: every stage that ran, in order.
-std::string PlanJson(const Inputs& inputs, const FitPlan& plan,
+std::string PlanJson(const Run& run, const Inputs& inputs, const FitPlan& plan,
                      const std::vector<StageResult>& results, bool converged) {
   Json stages = Json::array();
   for (const StageResult& result : results) {
@@ -71,7 +71,7 @@ std::string PlanJson(const Inputs& inputs, const FitPlan& plan,
     stage["report"] = Json::parse(JsonReporter().Format(StageReport(inputs, result)));
     stages.push_back(stage);
   }
-  Json json = {{"plan", FLAGS_plan}};
+  Json json = {{"plan", run.flags.plan}};
   if (!inputs.model_source.empty()) json["model_source"] = inputs.model_source;
   json["converged"] = converged;
   json["stages_in_plan"] = plan.stages.size();
@@ -118,99 +118,98 @@ std::string PlanCsv(const Inputs& inputs, const std::vector<StageResult>& result
   return text;
 }
 
-int PublishPlan(const Inputs& inputs, const FitPlan& plan, const std::vector<StageResult>& results,
+int PublishPlan(const Run& run, const Inputs& inputs, const FitPlan& plan, const std::vector<StageResult>& results,
                 std::vector<FileContents> files) {
   const bool converged = results.size() == plan.stages.size() && results.back().fit.converged;
-  const std::string json = PlanJson(inputs, plan, results, converged);
-  if (!FLAGS_json.empty()) files.push_back({FLAGS_json, json});
-  const std::string text = FLAGS_format == "json"  ? json
-                           : FLAGS_format == "csv" ? PlanCsv(inputs, results)
+  const std::string json = PlanJson(run, inputs, plan, results, converged);
+  if (!run.flags.json.empty()) files.push_back({run.flags.json, json});
+  if (run.report_json != nullptr) *run.report_json = json;
+  const std::string text = run.flags.format == "json"  ? json
+                           : run.flags.format == "csv" ? PlanCsv(inputs, results)
                                                    : PlanConsole(inputs, plan, results, converged);
-  const int code = Emit(files, text);
+  const int code = Emit(run, files, text);
   if (code != 0 || converged) return code;
   const StageResult& last = results.back();
-  std::fprintf(stderr,
-               "tirefit: stage '%s' did not converge: %s: %s (plan stopped: %zu of %zu stages "
-               "ran)\n",
-               last.stage.name.c_str(), last.fit.termination.c_str(), last.fit.message.c_str(),
-               results.size(), plan.stages.size());
-  SayTirOutNotWritten("stage '" + last.stage.name + "' did not converge");
+  run.console.Say("stage '" + last.stage.name + "' did not converge: " + last.fit.termination +
+                  ": " + last.fit.message + " (plan stopped: " + std::to_string(results.size()) +
+                  " of " + std::to_string(plan.stages.size()) + " stages ran)");
+  SayTirOutNotWritten(run, "stage '" + last.stage.name + "' did not converge");
   return 1;
 }
 
-int RunPlan() {
+int RunPlan(const Run& run) {
   Inputs inputs;
   FitPlan plan;
   FitOptions options;
   SeedingOptions seeding;
   std::vector<double> start;
-  Status status = CheckFormat();
-  if (status.ok()) status = CheckPlanFlags();
-  if (status.ok()) status = CheckTirOut();
-  if (status.ok()) status = LoadModel("magic-trick", &inputs);
-  if (status.ok()) status = ReadFitPlan(FLAGS_plan, &plan);
-  if (status.ok()) status = MakeDataFileOptions(&plan.data_options);
-  if (status.ok()) status = MakeStart(inputs, &start);
-  if (status.ok()) status = MakeFitOptions(&options);
-  if (status.ok()) status = MakeSeedingOptions(&seeding);
-  if (!status.ok()) return Fail(status);
+  Status status = CheckFormat(run);
+  if (status.ok()) status = CheckPlanFlags(run);
+  if (status.ok()) status = CheckTirOut(run);
+  if (status.ok()) status = LoadModel(run, "magic-trick", &inputs);
+  if (status.ok()) status = ReadFitPlan(run.flags.plan, &plan);
+  if (status.ok()) status = MakeDataFileOptions(run, &plan.data_options);
+  if (status.ok()) status = MakeStart(run, inputs, &start);
+  if (status.ok()) status = MakeFitOptions(run, &options);
+  if (status.ok()) status = MakeSeedingOptions(run, &seeding);
+  if (!status.ok()) return run.console.Fail(status);
   ObjectiveOptions objective;
-  objective.use_bounds = FLAGS_bounds;
+  objective.use_bounds = run.flags.bounds;
   std::vector<PreparedStage> stages;
-  status = MakeBinOptions(&objective.bins);
-  if (status.ok()) status = MakeWeightingOptions(&objective);
+  status = MakeBinOptions(run, &objective.bins);
+  if (status.ok()) status = MakeWeightingOptions(run, &objective);
   if (status.ok()) status = PrepareFitPlan(plan, *inputs.model, start, objective, &stages);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   for (const PreparedStage& stage : stages) {
-    WarnOfLoadsInKilonewtons(inputs.model->info(), *stage.data);
+    WarnOfLoadsInKilonewtons(run, inputs.model->info(), *stage.data);
   }
   std::vector<StageResult> results;
   std::vector<double> values;
   status = RunFitPlan(&stages, start, options, seeding, &results, &values);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   std::vector<FileContents> files;
   if (results.size() == plan.stages.size() && results.back().fit.converged) {
-    status = AddTirOut(inputs, values, &files);
-    if (!status.ok()) return Fail(status);
+    status = AddTirOut(run, inputs, values, &files);
+    if (!status.ok()) return run.console.Fail(status);
   }
-  return PublishPlan(inputs, plan, results, std::move(files));
+  return PublishPlan(run, inputs, plan, results, std::move(files));
 }
 
 }  // namespace
 
-int RunFit() {
-  if (!FLAGS_plan.empty()) return RunPlan();
+int RunFit(const Run& run) {
+  if (!run.flags.plan.empty()) return RunPlan(run);
   Inputs inputs;
   std::vector<bool> free;
   std::unique_ptr<Objective> objective;
   std::vector<double> start;
   FitOptions options;
   SeedingOptions seeding;
-  Status status = CheckFormat();
-  if (status.ok()) status = CheckTirOut();
-  if (status.ok()) status = CheckFitOutputs();
-  if (status.ok()) status = LoadInputs(&inputs);
-  if (status.ok()) status = ParseFreeFlags(inputs.model->info(), &free);
-  if (status.ok()) status = MakeObjective(inputs, free, &objective);
-  if (status.ok()) status = DecimateData(&inputs, &objective);
-  if (status.ok()) status = MakeStart(inputs, &start);
-  if (status.ok()) status = MakeFitOptions(&options);
-  if (status.ok()) status = MakeSeedingOptions(&seeding);
-  if (!status.ok()) return Fail(status);
+  Status status = CheckFormat(run);
+  if (status.ok()) status = CheckTirOut(run);
+  if (status.ok()) status = CheckFitOutputs(run);
+  if (status.ok()) status = LoadInputs(run, &inputs);
+  if (status.ok()) status = ParseFreeFlags(run, inputs.model->info(), &free);
+  if (status.ok()) status = MakeObjective(run, inputs, free, &objective);
+  if (status.ok()) status = DecimateData(run, &inputs, &objective);
+  if (status.ok()) status = MakeStart(run, inputs, &start);
+  if (status.ok()) status = MakeFitOptions(run, &options);
+  if (status.ok()) status = MakeSeedingOptions(run, &seeding);
+  if (!status.ok()) return run.console.Fail(status);
   FitSummary fit;
   SeedingSummary seeding_summary;
   status = FitWithSeeding(*objective, start, seeding, options, &seeding_summary, &fit);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   AddObjectiveNotes(*objective, &inputs);
   // A property file is a product: only a converged fit writes one.
   std::vector<FileContents> files;
-  if (fit.converged) status = AddTirOut(inputs, fit.parameters, &files);
+  if (fit.converged) status = AddTirOut(run, inputs, fit.parameters, &files);
   StagedFigures figures;
-  if (status.ok()) status = AddFitOutputs(*objective, nullptr, nullptr, &fit, &files, &figures);
-  if (!status.ok()) return Fail(status);
+  if (status.ok()) status = AddFitOutputs(run, *objective, nullptr, nullptr, &fit, &files, &figures);
+  if (!status.ok()) return run.console.Fail(status);
   const int code =
-      Publish(MakeReport(inputs, nullptr, &fit, &seeding_summary), std::move(files), &figures);
-  if (code == 1) SayTirOutNotWritten("the fit did not converge");
+      Publish(run, MakeReport(inputs, nullptr, &fit, &seeding_summary), std::move(files), &figures);
+  if (code == 1) SayTirOutNotWritten(run, "the fit did not converge");
   return code;
 }
 

@@ -47,10 +47,10 @@ GridAxis DefaultAxis(int parameter, const GridSearchOptions* grid,
 // The map's axes from --contour: "X,Y" (default ranges) or
 // "X=lo:hi:step,Y=lo:hi:step"; none without --contour for a model other
 // than the Magic Trick.
-Status ContourAxes(const Objective& objective, const GridSearchOptions* grid,
+Status ContourAxes(const Run& run, const Objective& objective, const GridSearchOptions* grid,
                    const std::vector<MarkedPoint>& marks, std::vector<GridAxis>* axes) {
   const ModelInfo& model = objective.info();
-  std::string spec = FLAGS_contour;
+  std::string spec = run.flags.contour;
   if (spec.empty() && model.FindParameter("A") >= 0 && model.FindParameter("P") >= 0 &&
       model.name.rfind("magic-trick", 0) == 0) {
     spec = "A,P";
@@ -82,29 +82,29 @@ Status ContourAxes(const Objective& objective, const GridSearchOptions* grid,
 
 }  // namespace
 
-Status CheckFitOutputs() {
-  if (!FLAGS_contour.empty() && FLAGS_plot.empty()) {
+Status CheckFitOutputs(const Run& run) {
+  if (!run.flags.contour.empty() && run.flags.plot.empty()) {
     return Status::InvalidInput("--contour: needs --plot (the directory the map is drawn into)");
   }
-  if (FLAGS_plot.empty()) return Status::Ok();
+  if (run.flags.plot.empty()) return Status::Ok();
   struct stat info;
-  if (stat(FLAGS_plot.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
-    return Status::InvalidInput("--plot: " + FLAGS_plot + ": not a directory");
+  if (stat(run.flags.plot.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
+    return Status::InvalidInput("--plot: " + run.flags.plot + ": not a directory");
   }
   return Status::Ok();
 }
 
-Status AddFitOutputs(const Objective& objective, const GridSearchOptions* grid_options,
+Status AddFitOutputs(const Run& run, const Objective& objective, const GridSearchOptions* grid_options,
                      const GridSearchSummary* grid, const FitSummary* fit, std::vector<FileContents>* files,
                      StagedFigures* figures) {
   const std::vector<double>& params = fit != nullptr ? fit->parameters : grid->parameters;
-  if (!FLAGS_residuals.empty()) {
+  if (!run.flags.residuals.empty()) {
     std::string csv;
     Status status = FormatResidualTable(objective, params, &csv);
     if (!status.ok()) return status;
-    files->push_back({FLAGS_residuals, std::move(csv)});
+    files->push_back({run.flags.residuals, std::move(csv)});
   }
-  if (FLAGS_plot.empty()) return Status::Ok();
+  if (run.flags.plot.empty()) return Status::Ok();
   FigureInputs inputs;
   inputs.objective = &objective;
   inputs.params = params;
@@ -112,15 +112,15 @@ Status AddFitOutputs(const Objective& objective, const GridSearchOptions* grid_o
   if (fit != nullptr) inputs.marks.push_back({"Ceres optimum", fit->parameters});
   if (grid != nullptr) inputs.marks.push_back({"grid's best cell", grid->parameters});
   std::vector<GridAxis> axes;
-  Status status = ContourAxes(objective, grid_options, inputs.marks, &axes);
+  Status status = ContourAxes(run, objective, grid_options, inputs.marks, &axes);
   if (!status.ok()) return status;
   ChiSquareLandscape landscape;
   if (!axes.empty()) {
-    status = MapChiSquare(objective, params, axes[0], axes[1], FLAGS_threads, &landscape);
+    status = MapChiSquare(objective, params, axes[0], axes[1], run.flags.threads, &landscape);
     if (!status.ok()) return Status(status.code(), "--contour: " + status.message());
     inputs.landscape = &landscape;
   }
-  status = RenderFigures(inputs, PlotOptions(), FLAGS_plot, figures);
+  status = RenderFigures(inputs, PlotOptions(), run.flags.plot, figures);
   if (!status.ok()) return Status(status.code(), "--plot: " + status.message());
   return Status::Ok();
 }

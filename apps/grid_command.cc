@@ -17,29 +17,29 @@ std::vector<bool> SearchedParameters(const ModelInfo& model, const std::vector<G
 
 }  // namespace
 
-int RunGrid() {
+int RunGrid(const Run& run) {
   Inputs inputs;
   std::unique_ptr<Objective> objective;
   GridSearchOptions options;
-  Status status = CheckFormat();
-  if (status.ok()) status = CheckFitOutputs();
-  if (status.ok()) status = LoadInputs(&inputs);
-  if (status.ok()) status = MakeGridOptions(inputs, &options);
+  Status status = CheckFormat(run);
+  if (status.ok()) status = CheckFitOutputs(run);
+  if (status.ok()) status = LoadInputs(run, &inputs);
+  if (status.ok()) status = MakeGridOptions(run, inputs, &options);
   if (status.ok()) {
     const std::vector<bool> searched = SearchedParameters(inputs.model->info(), options.axes);
-    status = MakeObjective(inputs, searched, &objective);
+    status = MakeObjective(run, inputs, searched, &objective);
   }
-  if (status.ok()) status = DecimateData(&inputs, &objective);
-  if (!status.ok()) return Fail(status);
+  if (status.ok()) status = DecimateData(run, &inputs, &objective);
+  if (!status.ok()) return run.console.Fail(status);
   GridSearchSummary grid;
   status = GridSearch(*objective, options, &grid);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   AddObjectiveNotes(*objective, &inputs);
   std::vector<FileContents> files;
   StagedFigures figures;
-  status = AddFitOutputs(*objective, &options, &grid, nullptr, &files, &figures);
-  if (!status.ok()) return Fail(status);
-  return Publish(MakeReport(inputs, &grid, nullptr), std::move(files), &figures);
+  status = AddFitOutputs(run, *objective, &options, &grid, nullptr, &files, &figures);
+  if (!status.ok()) return run.console.Fail(status);
+  return Publish(run, MakeReport(inputs, &grid, nullptr), std::move(files), &figures);
 }
 
 }  // namespace tirefit::cli

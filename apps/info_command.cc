@@ -58,7 +58,7 @@ std::string Shortest(double value) {
   return buffer;
 }
 
-std::string Console(const MagicFormulaFile& tir) {
+std::string ConsoleText(const MagicFormulaFile& tir) {
   const ModelInfo& info = tir.model->info();
   std::ostringstream out;
   out << tir.file.source() << ": Magic Formula " << MagicFormulaVersionToString(tir.version)
@@ -113,14 +113,14 @@ std::string JsonText(const MagicFormulaFile& tir) {
 
 }  // namespace
 
-int RunInfo() {
-  Status status = CheckFormat();
-  if (status.ok() && FLAGS_tir.empty()) status = Status::InvalidInput("--tir: required (the property file to describe)");
-  if (status.ok() && FLAGS_format == "csv") status = Status::InvalidInput("--format: info prints console or json");
+int RunInfo(const Run& run) {
+  Status status = CheckFormat(run);
+  if (status.ok() && run.flags.tir.empty()) status = Status::InvalidInput("--tir: required (the property file to describe)");
+  if (status.ok() && run.flags.format == "csv") status = Status::InvalidInput("--format: info prints console or json");
   Inputs inputs;
-  if (status.ok()) status = LoadModel("", &inputs);
-  if (!status.ok()) return Fail(status);
-  const std::string text = FLAGS_format == "json" ? JsonText(*inputs.tir) : Console(*inputs.tir);
+  if (status.ok()) status = LoadModel(run, "", &inputs);
+  if (!status.ok()) return run.console.Fail(status);
+  const std::string text = run.flags.format == "json" ? JsonText(*inputs.tir) : ConsoleText(*inputs.tir);
   std::fputs(text.c_str(), stdout);
   return 0;
 }

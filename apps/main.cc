@@ -15,6 +15,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "run.h"
 #include "tirefit/version.h"
 
 namespace tirefit::cli {
@@ -168,8 +169,10 @@ int Main(int argc, char** argv) {
     std::fputs(CommandHelp(*command).c_str(), stdout);
     return 0;
   }
-  if (!status.ok()) return Fail(status);
-  return command->run();
+  Console console;
+  if (!status.ok()) return console.Fail(status);
+  const Settings settings = Settings::FromFlags();
+  return command->run(Run{settings, console});
 }
 
 }  // namespace

@@ -53,18 +53,18 @@ std::string WithUnit(double value, const std::string& unit) {
 
 }  // namespace
 
-Status LoadModel(const std::string& default_model, Inputs* inputs) {
-  if (!FLAGS_tir.empty()) {
-    if (!FLAGS_model.empty()) return Status::InvalidInput("--model and --tir: give one or the other");
+Status LoadModel(const Run& run, const std::string& default_model, Inputs* inputs) {
+  if (!run.flags.tir.empty()) {
+    if (!run.flags.model.empty()) return Status::InvalidInput("--model and --tir: give one or the other");
     inputs->tir = std::make_unique<MagicFormulaFile>();
-    Status status = ReadMagicFormulaFile(FLAGS_tir, inputs->tir.get());
+    Status status = ReadMagicFormulaFile(run.flags.tir, inputs->tir.get());
     if (!status.ok()) return status;
     inputs->model = inputs->tir->model.get();
     inputs->values = inputs->tir->values;
-    inputs->model_source = FLAGS_tir;
+    inputs->model_source = run.flags.tir;
     return Status::Ok();
   }
-  const std::string name = FLAGS_model.empty() ? default_model : FLAGS_model;
+  const std::string name = run.flags.model.empty() ? default_model : run.flags.model;
   if (name.empty()) return Status::InvalidInput("--tir or --model: required (the model to use)");
   inputs->model = FindModel(name);
   if (inputs->model == nullptr) {
@@ -75,97 +75,95 @@ Status LoadModel(const std::string& default_model, Inputs* inputs) {
   return Status::Ok();
 }
 
-Status LoadInputs(Inputs* inputs) {
-  Status status = LoadModel("magic-trick", inputs);
+Status LoadInputs(const Run& run, Inputs* inputs) {
+  Status status = LoadModel(run, "magic-trick", inputs);
   if (!status.ok()) return status;
   const ModelInfo& info = inputs->model->info();
   ColumnMap columns;
-  status = ParseColumnMap(FLAGS_columns, info, &columns);
+  status = ParseColumnMap(run.flags.columns, info, &columns);
   if (!status.ok()) return status;
   Dataset dataset;
-  status = ReadData(FLAGS_data.empty() ? BundledDataset() : FLAGS_data, &dataset);
-  if (status.ok()) status = FilterDataset(&dataset, &inputs->conditioning_notes);
+  status = ReadData(run, run.flags.data.empty() ? BundledDataset() : run.flags.data, &dataset);
+  if (status.ok()) status = FilterDataset(run, &dataset, &inputs->conditioning_notes);
   if (status.ok()) status = MakeTireData(dataset, info, columns, &inputs->data);
-  if (status.ok() && !FLAGS_weights.empty()) {
-    status = ReadWeightColumn(dataset, FLAGS_weights, &inputs->data);
+  if (status.ok() && !run.flags.weights.empty()) {
+    status = ReadWeightColumn(dataset, run.flags.weights, &inputs->data);
   }
   if (!status.ok()) return status;
   inputs->data_path = dataset.source();
-  WarnOfLoadsInKilonewtons(info, inputs->data);
+  WarnOfLoadsInKilonewtons(run, info, inputs->data);
   return Status::Ok();
 }
 
-Status MakeDataFileOptions(DataFileOptions* options) {
-  if (!StringToDataFormat(FLAGS_data_format, &options->format)) {
-    return Status::InvalidInput("--data-format: '" + FLAGS_data_format +
+Status MakeDataFileOptions(const Run& run, DataFileOptions* options) {
+  if (!StringToDataFormat(run.flags.data_format, &options->format)) {
+    return Status::InvalidInput("--data-format: '" + run.flags.data_format +
                                 "' is not auto, csv or ttc");
   }
-  if (!ParseCsvDelimiter(FLAGS_delimiter, &options->csv.delimiter)) {
-    return Status::InvalidInput("--delimiter: '" + FLAGS_delimiter + "' is not ',', ';' or tab");
+  if (!ParseCsvDelimiter(run.flags.delimiter, &options->csv.delimiter)) {
+    return Status::InvalidInput("--delimiter: '" + run.flags.delimiter + "' is not ',', ';' or tab");
   }
-  options->units = FLAGS_units;
+  options->units = run.flags.units;
   Axes axes = Axes::kIsoW;
-  if (!FLAGS_axes.empty() && !StringToAxes(FLAGS_axes, &axes)) {
-    return Status::InvalidInput("--axes: '" + FLAGS_axes + "' is not iso or sae");
+  if (!run.flags.axes.empty() && !StringToAxes(run.flags.axes, &axes)) {
+    return Status::InvalidInput("--axes: '" + run.flags.axes + "' is not iso or sae");
   }
-  if (!FLAGS_axes.empty()) options->axes = axes;
+  if (!run.flags.axes.empty()) options->axes = axes;
   return Status::Ok();
 }
 
-Status ReadData(const std::string& path, Dataset* dataset) {
+Status ReadData(const Run& run, const std::string& path, Dataset* dataset) {
   DataFileOptions options;
-  Status status = MakeDataFileOptions(&options);
+  Status status = MakeDataFileOptions(run, &options);
   if (!status.ok()) return status;
   return ReadDataFile(path, options, dataset);
 }
 
 // Loads are in N; a rig file in kN fits "successfully" against the bounds.
-void WarnOfLoadsInKilonewtons(const ModelInfo& model, const TireData& data) {
+void WarnOfLoadsInKilonewtons(const Run& run, const ModelInfo& model, const TireData& data) {
   const int load = model.FindInput("fz");
   if (load < 0 || data.input_columns[static_cast<size_t>(load)].empty()) return;
   const std::vector<double>& fz = data.inputs[static_cast<size_t>(load)];
   const double largest = *std::max_element(fz.begin(), fz.end());
   if (largest > 0.0 && largest < 50.0) {
-    std::fprintf(stderr,
-                 "tirefit: warning: %s: every load is below 50 N; loads are read in N "
-                 "(are these kN?)\n",
-                 data.source.c_str());
+    run.console.Say("warning: " + data.source +
+                    ": every load is below 50 N; loads are read in N (are these kN?)");
   }
 }
 
-Status ParseFreeFlags(const ModelInfo& model, std::vector<bool>* free) {
-  if (!FLAGS_free.empty() && !FLAGS_fix.empty()) {
+Status ParseFreeFlags(const Run& run, const ModelInfo& model, std::vector<bool>* free) {
+  if (!run.flags.free.empty() && !run.flags.fix.empty()) {
     return Status::InvalidInput("--free and --fix: give one or the other");
   }
-  if (!FLAGS_free.empty()) return ParseParameterSelection(FLAGS_free, "--free", model, free);
+  if (!run.flags.free.empty()) return ParseParameterSelection(run.flags.free, "--free", model, free);
   std::vector<bool> fixed(static_cast<size_t>(model.num_parameters()), false);
-  Status status = ParseParameterSelection(FLAGS_fix, "--fix", model, &fixed);
+  Status status = ParseParameterSelection(run.flags.fix, "--fix", model, &fixed);
   if (!status.ok()) return status;
   *free = model.UsedParameters();
   for (size_t i = 0; i < fixed.size(); ++i) (*free)[i] = (*free)[i] && !fixed[i];
   return Status::Ok();
 }
 
-Status MakeObjective(const Inputs& inputs, const std::vector<bool>& free,
+Status MakeObjective(const Run& run, const Inputs& inputs, const std::vector<bool>& free,
                      std::unique_ptr<Objective>* objective) {
   ObjectiveOptions options;
-  options.use_bounds = FLAGS_bounds;
+  options.use_bounds = run.flags.bounds;
   options.free = free;
-  options.channels = SplitCommaList(FLAGS_channels);
-  Status status = MakeBinOptions(&options.bins);
-  if (status.ok()) status = MakeWeightingOptions(&options);
+  options.channels = SplitCommaList(run.flags.channels);
+  Status status = MakeBinOptions(run, &options.bins);
+  if (status.ok()) status = MakeWeightingOptions(run, &options);
   if (!status.ok()) return status;
   return Objective::Create(*inputs.model, inputs.data, options, objective);
 }
 
-Status MakeStart(const Inputs& inputs, std::vector<double>* start) {
+Status MakeStart(const Run& run, const Inputs& inputs, std::vector<double>* start) {
   *start = inputs.values;
-  return ParseParameterValues(FLAGS_start, "--start", inputs.model->info(), start);
+  return ParseParameterValues(run.flags.start, "--start", inputs.model->info(), start);
 }
 
-Status MakeGridOptions(const Inputs& inputs, GridSearchOptions* options) {
+Status MakeGridOptions(const Run& run, const Inputs& inputs, GridSearchOptions* options) {
   const ModelInfo& model = inputs.model->info();
-  std::string spec = FLAGS_grid;
+  std::string spec = run.flags.grid;
   if (spec.empty()) {
     if (model.name != "magic-trick") {
       return Status::InvalidInput("--grid: required for model " + model.name +
@@ -175,31 +173,31 @@ Status MakeGridOptions(const Inputs& inputs, GridSearchOptions* options) {
     spec = kBeckmanGrid;
   }
   Status status = ParseGridAxes(spec, "--grid", model, &options->axes);
-  if (status.ok()) status = MakeStart(inputs, &options->fixed_values);
+  if (status.ok()) status = MakeStart(run, inputs, &options->fixed_values);
   if (!status.ok()) return status;
-  options->num_threads = FLAGS_threads;
-  options->show_progress = FLAGS_progress;
-  if (FLAGS_threads < 0) return Status::InvalidInput("--threads: must be >= 0");
+  options->num_threads = run.flags.threads;
+  options->show_progress = run.flags.progress;
+  if (run.flags.threads < 0) return Status::InvalidInput("--threads: must be >= 0");
   std::string error;
   if (!options->IsValid(model, &error)) return Status::InvalidInput(error);
   return Status::Ok();
 }
 
-Status MakeFitOptions(FitOptions* options) {
-  if (!StringToLinearSolver(FLAGS_linear_solver, &options->linear_solver)) {
-    return Status::InvalidInput("--linear_solver: '" + FLAGS_linear_solver +
+Status MakeFitOptions(const Run& run, FitOptions* options) {
+  if (!StringToLinearSolver(run.flags.linear_solver, &options->linear_solver)) {
+    return Status::InvalidInput("--linear_solver: '" + run.flags.linear_solver +
                                 "' is not dense-qr or dense-normal-cholesky");
   }
-  options->max_iterations = FLAGS_max_iterations;
-  options->num_threads = FLAGS_threads;
-  if (FLAGS_max_iterations <= 0) return Status::InvalidInput("--max_iterations: must be > 0");
-  if (FLAGS_threads < 0) return Status::InvalidInput("--threads: must be >= 0");
+  options->max_iterations = run.flags.max_iterations;
+  options->num_threads = run.flags.threads;
+  if (run.flags.max_iterations <= 0) return Status::InvalidInput("--max_iterations: must be > 0");
+  if (run.flags.threads < 0) return Status::InvalidInput("--threads: must be >= 0");
   return Status::Ok();
 }
 
-Status CheckFormat() {
-  if (MakeReporter(FLAGS_format) == nullptr) {
-    return Status::InvalidInput("--format: '" + FLAGS_format + "' is not console, json or csv");
+Status CheckFormat(const Run& run) {
+  if (MakeReporter(run.flags.format) == nullptr) {
+    return Status::InvalidInput("--format: '" + run.flags.format + "' is not console, json or csv");
   }
   return Status::Ok();
 }
@@ -227,8 +225,8 @@ std::vector<std::string> InputNotes(const ModelInfo& model, const TireData& data
   return notes;
 }
 
-void PrintNotes(const std::vector<std::string>& notes) {
-  for (const std::string& note : notes) std::fprintf(stderr, "tirefit: note: %s\n", note.c_str());
+void PrintNotes(const Run& run, const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) run.console.Say("note: " + note);
 }
 
 void AddObjectiveNotes(const Objective& objective, Inputs* inputs) {
@@ -254,48 +252,50 @@ RunReport MakeReport(const Inputs& inputs, const GridSearchSummary* grid, const 
   return report;
 }
 
-Status CheckTirOut() {
-  if (!FLAGS_tir_out.empty() && FLAGS_tir.empty()) {
+Status CheckTirOut(const Run& run) {
+  if (!run.flags.tir_out.empty() && run.flags.tir.empty()) {
     return Status::InvalidInput("--tir_out: needs --tir (the file the fitted values go into)");
   }
   return Status::Ok();
 }
 
-Status AddTirOut(const Inputs& inputs, const std::vector<double>& values,
+Status AddTirOut(const Run& run, const Inputs& inputs, const std::vector<double>& values,
                  std::vector<FileContents>* files) {
-  if (FLAGS_tir_out.empty()) return Status::Ok();
+  if (run.flags.tir_out.empty()) return Status::Ok();
   std::vector<TirChange> changes;
   Status status = MagicFormulaChanges(*inputs.tir, values, &changes);
   std::string text;
   if (status.ok()) status = inputs.tir->file.Format(changes, &text);
   if (!status.ok()) return status;
-  files->push_back({FLAGS_tir_out, std::move(text)});
+  files->push_back({run.flags.tir_out, std::move(text)});
   return Status::Ok();
 }
 
-void SayTirOutNotWritten(const std::string& why) {
-  if (FLAGS_tir_out.empty()) return;
-  std::fprintf(stderr, "tirefit: --tir-out: %s not written: %s\n", FLAGS_tir_out.c_str(),
-               why.c_str());
+void SayTirOutNotWritten(const Run& run, const std::string& why) {
+  if (run.flags.tir_out.empty()) return;
+  run.console.Say("--tir-out: " + run.flags.tir_out + " not written: " + why);
 }
 
-int Emit(const std::vector<FileContents>& files, const std::string& text,
+int Emit(const Run& run, const std::vector<FileContents>& files, const std::string& text,
          StagedFigures* figures) {
   Status status = WriteFilesAtomically(files);
   if (status.ok() && figures != nullptr) status = figures->Commit();
-  if (!status.ok()) return Fail(status);
-  std::fwrite(text.data(), 1, text.size(), stdout);
-  std::fflush(stdout);
+  if (!status.ok()) return run.console.Fail(status);
+  run.console.Print(text);
   return 0;
 }
 
-int Publish(const RunReport& report, std::vector<FileContents> files, StagedFigures* figures) {
-  if (!FLAGS_json.empty()) files.push_back({FLAGS_json, JsonReporter().Format(report)});
-  const int code = Emit(files, MakeReporter(FLAGS_format)->Format(report), figures);
+int Publish(const Run& run, const RunReport& report, std::vector<FileContents> files, StagedFigures* figures) {
+  if (!run.flags.json.empty() || run.report_json != nullptr) {
+    const std::string json = JsonReporter().Format(report);
+    if (!run.flags.json.empty()) files.push_back({run.flags.json, json});
+    if (run.report_json != nullptr) *run.report_json = json;
+  }
+  const int code = Emit(run, files, MakeReporter(run.flags.format)->Format(report), figures);
   if (code != 0) return code;
   if (report.fit != nullptr && !report.fit->converged) {
-    std::fprintf(stderr, "tirefit: the fit did not converge: %s: %s\n",
-                 report.fit->termination.c_str(), report.fit->message.c_str());
+    run.console.Say("the fit did not converge: " + report.fit->termination + ": " +
+                    report.fit->message);
     return 1;
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tirefit/models/magic_formula_file.h"
+#include "run.h"
 #include "tirefit/tirefit.h"
 
 namespace tirefit {
@@ -31,44 +32,44 @@ struct Inputs {
 
 /// The model named by --model (or, with --tir, the file's Magic Formula),
 /// `default_model` when neither is given, with its parameter values.
-Status LoadModel(const std::string& default_model, Inputs* inputs);
+Status LoadModel(const Run& run, const std::string& default_model, Inputs* inputs);
 
 /// LoadModel, then --data (default: the bundled Beckman file) filtered by
 /// --where and laid out for the model by --columns; warns on stderr of
 /// loads that look like kN.
-Status LoadInputs(Inputs* inputs);
+Status LoadInputs(const Run& run, Inputs* inputs);
 
 /// How --data-format, --delimiter, --units and --axes say to read data.
-Status MakeDataFileOptions(DataFileOptions* options);
+Status MakeDataFileOptions(const Run& run, DataFileOptions* options);
 
 /// Reads the data file `path` ("-": stdin) as those flags say.
-Status ReadData(const std::string& path, Dataset* dataset);
+Status ReadData(const Run& run, const std::string& path, Dataset* dataset);
 
 /// "tirefit: warning: ...: every load is below 50 N ... (are these kN?)" on
 /// stderr when `data`'s loads look like kN.
-void WarnOfLoadsInKilonewtons(const ModelInfo& model, const TireData& data);
+void WarnOfLoadsInKilonewtons(const Run& run, const ModelInfo& model, const TireData& data);
 
 /// The free set from --free or --fix; with neither, every parameter the
 /// model uses.
-Status ParseFreeFlags(const ModelInfo& model, std::vector<bool>* free);
+Status ParseFreeFlags(const Run& run, const ModelInfo& model, std::vector<bool>* free);
 
 /// The objective over `free`, with --channels, --bounds and --bin-tolerance,
 /// and the loss and weights (MakeWeightingOptions).
-Status MakeObjective(const Inputs& inputs, const std::vector<bool>& free,
+Status MakeObjective(const Run& run, const Inputs& inputs, const std::vector<bool>& free,
                      std::unique_ptr<Objective>* objective);
 
 /// The parameter values with --start applied.
-Status MakeStart(const Inputs& inputs, std::vector<double>* start);
+Status MakeStart(const Run& run, const Inputs& inputs, std::vector<double>* start);
 
 /// Grid options from --grid (default: Beckman's grid for magic-trick),
 /// --start, --threads and --progress.
-Status MakeGridOptions(const Inputs& inputs, GridSearchOptions* options);
+Status MakeGridOptions(const Run& run, const Inputs& inputs, GridSearchOptions* options);
 
 /// Fit options from --linear_solver, --max_iterations and --threads.
-Status MakeFitOptions(FitOptions* options);
+Status MakeFitOptions(const Run& run, FitOptions* options);
 
 /// Checks --format before any work is done.
-Status CheckFormat();
+Status CheckFormat(const Run& run);
 
 /// Notes on how `data` met the model's inputs: inputs the data lack and
 /// the value taken instead, and rows clamped to the model's valid range
@@ -81,35 +82,35 @@ std::vector<std::string> ClampedNotes(const ModelInfo& model, const std::vector<
 
 /// "tirefit: note: NOTE" on stderr for each, for commands whose stdout is
 /// data.
-void PrintNotes(const std::vector<std::string>& notes);
+void PrintNotes(const Run& run, const std::vector<std::string>& notes);
 
 /// Sets the report notes of `inputs` from what `objective` made of its data:
 /// the conditioning notes, the InputNotes and the BinNotes.
 void AddObjectiveNotes(const Objective& objective, Inputs* inputs);
 
 /// Refuses --tir-out without --tir before any work is done.
-Status CheckTirOut();
+Status CheckTirOut(const Run& run);
 
 /// Adds --tir-out to `files`: the --tir file with `values`. Nothing when
 /// --tir-out is empty.
-Status AddTirOut(const Inputs& inputs, const std::vector<double>& values,
+Status AddTirOut(const Run& run, const Inputs& inputs, const std::vector<double>& values,
                  std::vector<FileContents>* files);
 
 /// "tirefit: --tir-out: FILE not written: WHY" on stderr, when --tir-out
 /// was given.
-void SayTirOutNotWritten(const std::string& why);
+void SayTirOutNotWritten(const Run& run, const std::string& why);
 
 /// Writes `files` all or nothing (WriteFilesAtomically), then commits
 /// `figures` (renames them to their names; may be null), then writes `text`
 /// to stdout. Returns 0, or the exit code of the failure to write (nothing
 /// is printed then; uncommitted figures are removed with `figures`).
-int Emit(const std::vector<FileContents>& files, const std::string& text,
+int Emit(const Run& run, const std::vector<FileContents>& files, const std::string& text,
          StagedFigures* figures = nullptr);
 
 /// Emits `files`, --json and `figures`, and the report in --format on
 /// stdout. Returns the exit code: 2 when a file cannot be written, 1 when a
 /// fit in the report did not converge, else 0.
-int Publish(const RunReport& report, std::vector<FileContents> files = {},
+int Publish(const Run& run, const RunReport& report, std::vector<FileContents> files = {},
             StagedFigures* figures = nullptr);
 
 /// The RunReport of `inputs` with the given halves.

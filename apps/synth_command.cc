@@ -12,7 +12,7 @@ namespace {
 
 // Unnamed inputs take their absent value where the model states one, else
 // Beckman's Do[..., {s, -0.2, 0.2, 0.02}, {f, 1, 8000, 500}].
-Status InputRanges(const ModelInfo& model, std::vector<Range>* ranges) {
+Status InputRanges(const Run& run, const ModelInfo& model, std::vector<Range>* ranges) {
   for (const VariableInfo& input : model.inputs) {
     if (!std::isnan(input.absent_value)) {
       ranges->push_back(Range{input.absent_value, input.absent_value, 1.0});
@@ -20,13 +20,13 @@ Status InputRanges(const ModelInfo& model, std::vector<Range>* ranges) {
       ranges->push_back(input.name == "fz" ? Range{1.0, 8000.0, 500.0} : Range{-0.2, 0.2, 0.02});
     }
   }
-  return ParseInputRanges(FLAGS_ranges, "--ranges", model, ranges);
+  return ParseInputRanges(run.flags.ranges, "--ranges", model, ranges);
 }
 
 // Column names: the model's defaults, renamed by --columns.
-Status ColumnNames(const ModelInfo& model, std::vector<std::string>* names) {
+Status ColumnNames(const Run& run, const ModelInfo& model, std::vector<std::string>* names) {
   ColumnMap columns;
-  Status status = ParseColumnMap(FLAGS_columns, model, &columns);
+  Status status = ParseColumnMap(run.flags.columns, model, &columns);
   if (!status.ok()) return status;
   auto name = [&](const VariableInfo& variable) {
     const auto it = columns.find(variable.name);
@@ -38,72 +38,70 @@ Status ColumnNames(const ModelInfo& model, std::vector<std::string>* names) {
 }
 
 // --rig-run: the rig run RUN.json describes, as a TTC file.
-int RunRigRun(const Inputs& inputs) {
-  if (!FLAGS_ranges.empty() || !FLAGS_columns.empty() || FLAGS_noise != 0.0) {
-    return Fail(Status::InvalidInput(
+int RunRigRun(const Run& run, const Inputs& inputs) {
+  if (!run.flags.ranges.empty() || !run.flags.columns.empty() || run.flags.noise != 0.0) {
+    return run.console.Fail(Status::InvalidInput(
         "--rig-run: not used with --ranges, --columns or --noise (RUN.json gives the run)"));
   }
   if (inputs.tir == nullptr) {
-    return Fail(Status::InvalidInput("--rig-run: needs --tir (a Magic Formula property file)"));
+    return run.console.Fail(Status::InvalidInput("--rig-run: needs --tir (a Magic Formula property file)"));
   }
-  if (FLAGS_out.empty()) return Fail(Status::InvalidInput("--out: required (a .dat path, or - for stdout)"));
+  if (run.flags.out.empty()) return run.console.Fail(Status::InvalidInput("--out: required (a .dat path, or - for stdout)"));
   std::string text;
-  RigRunOptions run;
-  Status status = ReadFileToString(FLAGS_rig_run, &text);
-  if (status.ok()) status = ParseRigRun(text, FLAGS_rig_run, &run);
+  RigRunOptions rig_run;
+  Status status = ReadFileToString(run.flags.rig_run, &text);
+  if (status.ok()) status = ParseRigRun(text, run.flags.rig_run, &rig_run);
   std::vector<double> values = inputs.values;
-  if (status.ok()) status = ParseParameterValues(FLAGS_params, "--params", inputs.model->info(), &values);
+  if (status.ok()) status = ParseParameterValues(run.flags.params, "--params", inputs.model->info(), &values);
   Dataset dataset;
   std::vector<int64_t> clamped;
-  if (status.ok()) status = SynthesizeRigRun(*inputs.model, values, run, &dataset, &clamped);
+  if (status.ok()) status = SynthesizeRigRun(*inputs.model, values, rig_run, &dataset, &clamped);
   std::string ttc;
-  if (status.ok()) status = FormatTtc(dataset, run.title, &ttc);
-  if (!status.ok()) return Fail(status);
-  const bool to_stdout = FLAGS_out == "-";
-  const int code = to_stdout ? Emit({}, ttc) : Emit({{FLAGS_out, ttc}}, "");
+  if (status.ok()) status = FormatTtc(dataset, rig_run.title, &ttc);
+  if (!status.ok()) return run.console.Fail(status);
+  const bool to_stdout = run.flags.out == "-";
+  const int code = to_stdout ? Emit(run, {}, ttc) : Emit(run, {{run.flags.out, ttc}}, "");
   if (code != 0) return code;
-  PrintNotes(ClampedNotes(inputs.model->info(), clamped));
+  PrintNotes(run, ClampedNotes(inputs.model->info(), clamped));
   if (!to_stdout) {
-    std::fprintf(stderr, "tirefit: wrote a rig run of %lld samples to %s\n",
-                 static_cast<long long>(dataset.num_rows()), FLAGS_out.c_str());
+    run.console.Say("wrote a rig run of " + std::to_string(dataset.num_rows()) + " samples to " + run.flags.out);
   }
   return 0;
 }
 
 }  // namespace
 
-int RunSynth() {
+int RunSynth(const Run& run) {
   Inputs inputs;
-  Status status = LoadModel("pac89-fx", &inputs);
-  if (!status.ok()) return Fail(status);
-  if (!FLAGS_rig_run.empty()) return RunRigRun(inputs);
+  Status status = LoadModel(run, "pac89-fx", &inputs);
+  if (!status.ok()) return run.console.Fail(status);
+  if (!run.flags.rig_run.empty()) return RunRigRun(run, inputs);
   const ModelInfo& info = inputs.model->info();
   SynthOptions options;
   options.parameters = inputs.values;
-  options.noise = FLAGS_noise;
-  options.seed = FLAGS_seed;
-  status = ParseParameterValues(FLAGS_params, "--params", info, &options.parameters);
-  if (status.ok()) status = InputRanges(info, &options.inputs);
-  if (status.ok()) status = ColumnNames(info, &options.column_names);
-  if (status.ok() && FLAGS_out.empty()) status = Status::InvalidInput("--out: required (a CSV path, or - for stdout)");
-  if (status.ok() && !(std::isfinite(FLAGS_noise) && FLAGS_noise >= 0.0)) {
+  options.noise = run.flags.noise;
+  options.seed = run.flags.seed;
+  status = ParseParameterValues(run.flags.params, "--params", info, &options.parameters);
+  if (status.ok()) status = InputRanges(run, info, &options.inputs);
+  if (status.ok()) status = ColumnNames(run, info, &options.column_names);
+  if (status.ok() && run.flags.out.empty()) status = Status::InvalidInput("--out: required (a CSV path, or - for stdout)");
+  if (status.ok() && !(std::isfinite(run.flags.noise) && run.flags.noise >= 0.0)) {
     status = Status::InvalidInput("--noise: must be finite and >= 0 (a standard deviation)");
   }
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
 
   Dataset dataset;
   std::vector<int64_t> clamped;
   status = Synthesize(*inputs.model, options, &dataset, &clamped);
-  if (!status.ok()) return Fail(status);
+  if (!status.ok()) return run.console.Fail(status);
   const std::string csv = FormatCsv(dataset);
-  const bool to_stdout = FLAGS_out == "-";
-  const int code = to_stdout ? Emit({}, csv) : Emit({{FLAGS_out, csv}}, "");
+  const bool to_stdout = run.flags.out == "-";
+  const int code = to_stdout ? Emit(run, {}, csv) : Emit(run, {{run.flags.out, csv}}, "");
   if (code != 0) return code;
   // The rows hold the inputs asked for, the channels the clamped inputs' values.
-  PrintNotes(ClampedNotes(info, clamped));
+  PrintNotes(run, ClampedNotes(info, clamped));
   if (!to_stdout) {
-    std::fprintf(stderr, "tirefit: wrote %lld rows to %s\n",
-                 static_cast<long long>(dataset.num_rows()), FLAGS_out.c_str());
+    run.console.Say("wrote " + std::to_string(dataset.num_rows()) + " rows to " + run.flags.out);
   }
   return 0;
 }
