@@ -17,8 +17,9 @@ machine to machine (timings, absolute paths), or to shorten a long output:
   LINE (glob)   the line with `*` matching any text and `?` one character
                 (`\\*`, `\\?` stand for themselves);
   LINE (re)     the line as a Python regular expression (whole line);
-  ...           alone on a line (or `\u2026`; indented or not): any number of
-                lines, also none.
+  ...           alone on a line (or `\u2026`; indented or not; optionally
+                followed by a remark in parentheses, `... (as above)`): any
+                number of lines, also none.
 
 HTML comments steer the check:
   <!-- doccheck: skip REASON -->   before a fence: that session is not run
@@ -27,8 +28,10 @@ HTML comments steer the check:
   COMMAND ...                      must exit 0 (for files the text assumes,
   -->                              e.g. a copy of a bundled .tir file).
 
-Fenced blocks without `$ ` prompts (commands as syntax examples, file
-contents, code) are not run. See docs/README.md, "Checked examples".
+Fenced blocks without `$ ` prompts (file contents, code, usage synopses)
+are not run; one that holds a tirefit command line (an illustration: a file
+of the reader's own, a long run) needs a skip marker saying why, or the check
+fails. See docs/README.md, "Checked examples".
 
 usage: doccheck.py --tirefit=BINARY [--root=DIR] [--update] [--keep] [FILE.md ...]
 Exit status: 0 every session matches, 1 some do not (a diff for each, naming
@@ -52,6 +55,8 @@ TIMEOUT_SECONDS = 120
 ELISIONS = ("...", "\u2026")  # alone on a line (indent allowed): any number of lines
 SALT = "__doccheck_status_7f3a__"
 FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})(.*)$")
+# A tirefit command line outside a session (a usage synopsis, with `[--`, is none).
+UNCHECKED_COMMAND = re.compile(r"^\s*(\S*/)?tirefit (?!.*\[--)")
 MARKER = re.compile(r"^\s*<!--\s*doccheck:\s*(\S+)(.*?)(-->)?\s*$")
 
 
@@ -72,8 +77,9 @@ class MarkerError(Exception):
 
 
 def parse_markdown(path, lines):
-    """The commands of one Markdown file, in order."""
+    """The commands of one Markdown file, in order, and its unchecked commands."""
     commands = []
+    problems = []
     skip_reason = None
     i = 0
     while i < len(lines):
@@ -121,11 +127,16 @@ def parse_markdown(path, lines):
             j += 1
         body = [strip_indent(text, indent) for text in lines[body_start:j]]
         first = next((text for text in body if text.strip()), "")
-        if first.startswith("$ ") and skip_reason is None:
-            commands.extend(parse_session(path, body_start, body))
+        if skip_reason is None:
+            if first.startswith("$ "):
+                commands.extend(parse_session(path, body_start, body))
+            elif any(UNCHECKED_COMMAND.match(text) for text in body):
+                problems.append(f"{path}:{i + 1}: a tirefit command without a `$ ` prompt: "
+                                "show it as a session with its output, or say why it is not "
+                                "run with <!-- doccheck: skip REASON --> before the fence")
         skip_reason = None
         i = j + 1
-    return commands
+    return commands, problems
 
 
 def strip_indent(text, indent):
@@ -157,7 +168,13 @@ def parse_session(path, first_line_index, body):
 
 
 def is_elision(line):
-    return line.strip() in ELISIONS
+    """`...` or `\u2026` alone on a line, or followed by a remark in parentheses."""
+    text = line.strip()
+    for elision in ELISIONS:
+        if text == elision or (text.startswith(elision + " ") and text.endswith(")") and
+                               text[len(elision):].strip().startswith("(")):
+            return True
+    return False
 
 
 def line_matches(pattern, actual):
@@ -300,9 +317,11 @@ def check_file(root, path, tirefit, update, keep):
     """Returns the number of failing commands of one Markdown file."""
     with open(os.path.join(root, path), encoding="utf-8") as f:
         lines = f.read().split("\n")
-    commands = parse_markdown(path, lines)
+    commands, problems = parse_markdown(path, lines)
+    for problem in problems:
+        print(problem + "\n")
     if not commands:
-        return 0, 0
+        return 0, len(problems)
     scratch = make_scratch(root, tirefit)
     try:
         results = run_commands(commands, scratch, tirefit)
@@ -323,14 +342,14 @@ def check_file(root, path, tirefit, update, keep):
             failures += 1
             first_line = command.text.split("\n")[0]
             print(f"{path}:{command.line}: $ {first_line}")
-            diff = difflib.unified_diff(command.expected,
-                                        aligned_actual(command.expected, actual),
+            shown = aligned_actual(command.expected, actual)
+            diff = difflib.unified_diff(command.expected, shown,
                                         fromfile=f"{path}:{command.output_range[0] + 1} (expected)",
                                         tofile="actual output", lineterm="")
             print("\n".join(diff) or "(output lines match, but the shell stopped)")
             print()
-            if update and not any(is_elision(text) for text in command.expected):
-                replacements.append((command.output_range, actual))
+            if update and status is not None:
+                replacements.append((command.output_range, shown))
         if status is None:
             break
     if replacements:
@@ -341,7 +360,7 @@ def check_file(root, path, tirefit, update, keep):
             f.write("\n".join(lines))
         print(f"doccheck: {path}: updated {len(replacements)} output(s); review with git diff",
               file=sys.stderr)
-    return len([c for c in commands if not c.setup]), failures
+    return len([c for c in commands if not c.setup]), failures + len(problems)
 
 
 def fence_indent(lines, index):
@@ -373,7 +392,7 @@ def main():
                         help="the source tree (default: this script's ..)")
     parser.add_argument("--update", action="store_true",
                         help="write the actual output into the Markdown of each failing "
-                             "command whose expected output has no elision line")
+                             "command, keeping the escapes and elisions that still match")
     parser.add_argument("--keep", action="store_true", help="keep the scratch directories")
     parser.add_argument("files", nargs="*", help="Markdown files relative to the root "
                                                  "(default: README.md and docs/*.md)")
@@ -392,8 +411,8 @@ def main():
     except (MarkerError, OSError) as error:
         print(f"doccheck: {error}", file=sys.stderr)
         return 2
-    print(f"doccheck: {total - failed} of {total} commands match" +
-          (f"; {failed} differ (diffs above)" if failed else ""))
+    print(f"doccheck: {total} commands checked, {failed} problems" +
+          (" (above)" if failed else ""))
     return 1 if failed else 0
 
 
