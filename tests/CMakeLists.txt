@@ -62,3 +62,14 @@ tirefit_add_test(cli_test)
 add_dependencies(cli_test tirefit_cli)
 tirefit_add_test(cli_conditioning_test)
 add_dependencies(cli_conditioning_test tirefit_cli)
+
+# The shell sessions shown in README.md and docs/, run with the real binary and
+# compared with the text (tests/doccheck.py; docs/README.md, "Checked
+# examples"). Release stage only: it checks text, which the sanitizer build
+# prints alike, and the sanitizer stage already runs the CLI tests.
+if(NOT TIREFIT_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME doc_examples COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doccheck.py
+    --tirefit=$<TARGET_FILE:tirefit_cli> --root=${PROJECT_SOURCE_DIR})
+  set_tests_properties(doc_examples PROPERTIES TIMEOUT 300)
+endif()
