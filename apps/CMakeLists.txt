@@ -1,8 +1,12 @@
 add_executable(tirefit_cli
+  batch_command.cc
+  batch_progress.cc
+  batch_summary.cc
   command_line.cc
   compare_command.cc
   console.cc
   conditioning.cc
+  dataset_cache.cc
   eval_command.cc
   fit_command.cc
   fit_outputs.cc
@@ -13,6 +17,7 @@ add_executable(tirefit_cli
   pipeline.cc
   settings.cc
   synth_command.cc
+  text_table.cc
   weighting.cc
 )
 set_target_properties(tirefit_cli PROPERTIES OUTPUT_NAME tirefit)

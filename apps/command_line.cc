@@ -92,8 +92,8 @@ Status ResolveFlag(const Command& command, const std::string& argument, std::str
 }
 
 // Flags that name a file the command reads, and a file it writes.
-constexpr const char* kInputFlags[] = {"data", "tir", "plan", "rig_run"};
-constexpr const char* kOutputFlags[] = {"json", "out", "residuals", "tir_out"};
+constexpr const char* kInputFlags[] = {"data", "tir", "plan", "rig_run", "manifest"};
+constexpr const char* kOutputFlags[] = {"json", "out", "residuals", "tir_out", "summary"};
 
 // The value of `command`'s flag `name`, "" when it takes none or it is unset.
 std::string FileFlag(const Command& command, const char* name) {
@@ -131,6 +131,14 @@ Status CheckOutputsAreNotInputs(const Command& command) {
 }
 
 }  // namespace
+
+Status CheckFlagName(const Command& command, const std::string& name) {
+  std::string underscored = name;
+  std::replace(underscored.begin(), underscored.end(), '-', '_');
+  gflags::CommandLineFlagInfo info;
+  return Known(command, underscored, &info) ? Status::Ok()
+                                            : UnknownFlag(command, "--" + name, underscored);
+}
 
 Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help) {
   *help = false;

@@ -38,6 +38,10 @@ struct Command {
 /// flag) when --help is among the arguments.
 Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
 
+/// Ok if `command` takes the flag `name` (dashes or underscores), else
+/// kInvalidInput "COMMAND: unknown flag --NAME; did you mean ...?".
+Status CheckFlagName(const Command& command, const std::string& name);
+
 /// The help text of one subcommand: usage and its flags with defaults.
 std::string CommandHelp(const Command& command);
 

@@ -1,6 +1,8 @@
 #ifndef TIREFIT_APPS_COMMANDS_H_
 #define TIREFIT_APPS_COMMANDS_H_
 
+#include <string>
+
 #include "command_line.h"
 #include "run.h"
 
@@ -13,6 +15,10 @@ int RunFit(const Run& run);
 int RunSynth(const Run& run);
 int RunEval(const Run& run);
 int RunInfo(const Run& run);
+int RunBatch(const Run& run);
+
+/// The subcommand `name`; null if there is none.
+const Command* FindCommand(const std::string& name);
 
 }  // namespace tirefit::cli
 

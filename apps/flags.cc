@@ -127,3 +127,21 @@ DEFINE_string(rig_run, "",
               "longitudinal sweeps at every load, camber and pressure, with noise, drift and "
               "outliers) as a TTC file in SAE axes instead of a grid; needs --tir "
               "(docs/data.md describes RUN.json)");
+DEFINE_string(manifest, "",
+              "a CSV with a header line, one fit per row: the columns id (unique; names the row "
+              "in the summary), data (required) and any of fit's flags without dashes (tir, "
+              "free, columns, units, json, tir-out, ...; an empty cell: the flag's default)");
+DEFINE_string(summary, "",
+              "also write the summary to this file: FILE.csv (id,status,exit_code,chi2,rms,"
+              "iterations,seconds,message, in manifest order) or FILE.json (the same and each "
+              "fit's parameters)");
+DEFINE_bool(resume, false,
+            "skip the rows whose json and other outputs exist (written whole, as every output "
+            "is), taking their summary line from their json; rows without a json column run");
+DEFINE_string(shard, "",
+              "K/N: run only the manifest rows i (0-based) with i mod N = K, K = 0..N-1, for "
+              "several processes or machines (GNU parallel, a Slurm array); --merge joins their "
+              "summaries");
+DEFINE_string(merge, "",
+              "S0.csv,S1.csv,...: join the shards' summaries into the one a single process would "
+              "have written (manifest order; needs --manifest and --summary), instead of fitting");

@@ -46,5 +46,10 @@ DECLARE_string(ranges);
 DECLARE_double(noise);
 DECLARE_uint64(seed);
 DECLARE_string(rig_run);
+DECLARE_string(manifest);
+DECLARE_string(summary);
+DECLARE_bool(resume);
+DECLARE_string(shard);
+DECLARE_string(merge);
 
 #endif  // TIREFIT_APPS_FLAGS_H_

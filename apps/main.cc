@@ -3,6 +3,7 @@
 //   tirefit compare   grid search, then Ceres from the grid's best cell
 //   tirefit grid      the archaeological grid search alone
 //   tirefit fit       the Ceres fit alone
+//   tirefit batch     many fits from a manifest, on every core
 //   tirefit synth     write a synthetic dataset
 //   tirefit eval      evaluate a model on the rows of a CSV
 //   tirefit info      describe a Magic Formula property file
@@ -75,6 +76,20 @@ const Command kCommands[] = {
       TIREFIT_FIT_FLAGS, "seeding", "plan", "threads", "tir_out", TIREFIT_OUTPUT_FLAGS,
       TIREFIT_FIGURE_FLAGS, TIREFIT_CONDITIONING_FLAGS},
      &RunFit},
+    {"batch",
+     "Runs many fits, one per row of a manifest CSV, on a pool of threads in one process (each "
+     "data file read once), with a progress bar on stderr, and prints a summary of every row "
+     "(--summary writes it to a file). A row that cannot run or whose fit fails is a line of the "
+     "summary; the exit code is the worst of the rows'. --shard runs every N-th row, --merge "
+     "joins the shards' summaries.",
+     "tirefit batch --manifest=FILE.csv [--summary=OUT.csv|OUT.json] [--threads=N] [--resume]\n"
+     "       [--shard=K/N]\n"
+     "       tirefit batch --manifest=FILE.csv --merge=S0.csv,S1.csv,... --summary=OUT.csv",
+     {"manifest", "summary", "resume", "shard", "merge",
+      {"threads", "fits run at once, each on one thread (0: one per core)"},
+      {"progress", "show a progress bar on stderr (a line per tenth of the rows when stderr is "
+                   "not a terminal; --noprogress or --no-progress: none)"}},
+     &RunBatch},
     {"synth",
      "Writes a dataset: the model evaluated over the full grid of its inputs (first input "
      "outermost), optionally with seeded Gaussian noise. With no flags but --out: Beckman's "
@@ -128,13 +143,6 @@ void PrintUsage(std::FILE* stream) {
   std::fprintf(stream, "\n'tirefit COMMAND --help' lists a command's flags.\n");
 }
 
-const Command* FindCommand(const std::string& name) {
-  for (const Command& command : kCommands) {
-    if (name == command.name) return &command;
-  }
-  return nullptr;
-}
-
 int UnknownCommand(const std::string& name) {
   std::fprintf(stderr, "tirefit: unknown command '%s'\n", name.c_str());
   PrintUsage(stderr);
@@ -176,6 +184,14 @@ int Main(int argc, char** argv) {
 }
 
 }  // namespace
+
+const Command* FindCommand(const std::string& name) {
+  for (const Command& command : kCommands) {
+    if (name == command.name) return &command;
+  }
+  return nullptr;
+}
+
 }  // namespace tirefit::cli
 
 int main(int argc, char** argv) {

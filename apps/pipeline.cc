@@ -9,6 +9,7 @@
 
 #include "command_line.h"
 #include "conditioning.h"
+#include "dataset_cache.h"
 #include "flags.h"
 #include "weighting.h"
 #include "tirefit/report/plots.h"
@@ -82,9 +83,15 @@ Status LoadInputs(const Run& run, Inputs* inputs) {
   ColumnMap columns;
   status = ParseColumnMap(run.flags.columns, info, &columns);
   if (!status.ok()) return status;
-  Dataset dataset;
-  status = ReadData(run, run.flags.data.empty() ? BundledDataset() : run.flags.data, &dataset);
-  if (status.ok()) status = FilterDataset(run, &dataset, &inputs->conditioning_notes);
+  std::shared_ptr<const Dataset> file;
+  status = ReadSharedData(run, &file);
+  if (!status.ok()) return status;
+  Dataset filtered;  // --where keeps some rows of a copy: a batch shares the file
+  if (!run.flags.where.empty()) {
+    filtered = *file;
+    status = FilterDataset(run, &filtered, &inputs->conditioning_notes);
+  }
+  const Dataset& dataset = run.flags.where.empty() ? *file : filtered;
   if (status.ok()) status = MakeTireData(dataset, info, columns, &inputs->data);
   if (status.ok() && !run.flags.weights.empty()) {
     status = ReadWeightColumn(dataset, run.flags.weights, &inputs->data);
@@ -117,6 +124,28 @@ Status ReadData(const Run& run, const std::string& path, Dataset* dataset) {
   Status status = MakeDataFileOptions(run, &options);
   if (!status.ok()) return status;
   return ReadDataFile(path, options, dataset);
+}
+
+std::string DataPath(const Settings& flags) {
+  return flags.data.empty() ? BundledDataset() : flags.data;
+}
+
+std::string DataKey(const Settings& flags) {
+  return DatasetCache::Key(DataPath(flags), flags.data_format + '\0' + flags.delimiter + '\0' +
+                                                flags.units + '\0' + flags.axes);
+}
+
+Status ReadSharedData(const Run& run, std::shared_ptr<const Dataset>* dataset) {
+  DataFileOptions options;
+  Status status = MakeDataFileOptions(run, &options);
+  if (!status.ok()) return status;
+  if (run.datasets != nullptr) {
+    return run.datasets->Get(DataKey(run.flags), DataPath(run.flags), options, dataset);
+  }
+  auto read = std::make_shared<Dataset>();
+  status = ReadDataFile(DataPath(run.flags), options, read.get());
+  *dataset = std::move(read);
+  return status;
 }
 
 // Loads are in N; a rig file in kN fits "successfully" against the bounds.

@@ -34,13 +34,23 @@ struct Inputs {
 /// `default_model` when neither is given, with its parameter values.
 Status LoadModel(const Run& run, const std::string& default_model, Inputs* inputs);
 
-/// LoadModel, then --data (default: the bundled Beckman file) filtered by
+/// LoadModel, then --data (default: the bundled Beckman file; ReadSharedData) filtered by
 /// --where and laid out for the model by --columns; warns on stderr of
 /// loads that look like kN.
 Status LoadInputs(const Run& run, Inputs* inputs);
 
 /// How --data-format, --delimiter, --units and --axes say to read data.
 Status MakeDataFileOptions(const Run& run, DataFileOptions* options);
+
+/// --data, or the bundled Beckman file without it.
+std::string DataPath(const Settings& flags);
+
+/// The DatasetCache key of DataPath with the flags that say how to read it.
+std::string DataKey(const Settings& flags);
+
+/// DataPath read as MakeDataFileOptions says: from run.datasets when the
+/// run has them (a batch), else from the file.
+Status ReadSharedData(const Run& run, std::shared_ptr<const Dataset>* dataset);
 
 /// Reads the data file `path` ("-": stdin) as those flags say.
 Status ReadData(const Run& run, const std::string& path, Dataset* dataset);

@@ -47,6 +47,11 @@ Settings Settings::FromFlags() {
   s.noise = FLAGS_noise;
   s.seed = FLAGS_seed;
   s.rig_run = FLAGS_rig_run;
+  s.manifest = FLAGS_manifest;
+  s.summary = FLAGS_summary;
+  s.resume = FLAGS_resume;
+  s.shard = FLAGS_shard;
+  s.merge = FLAGS_merge;
   return s;
 }
 

@@ -52,6 +52,11 @@ struct Settings {
   double noise;
   uint64_t seed;
   std::string rig_run;
+  std::string manifest;
+  std::string summary;
+  bool resume;
+  std::string shard;
+  std::string merge;
 
   /// The flags' current values.
   static Settings FromFlags();

@@ -62,6 +62,8 @@ tirefit_add_test(cli_test)
 add_dependencies(cli_test tirefit_cli)
 tirefit_add_test(cli_conditioning_test)
 add_dependencies(cli_conditioning_test tirefit_cli)
+tirefit_add_test(cli_batch_test)
+add_dependencies(cli_batch_test tirefit_cli)
 
 # The shell sessions shown in README.md and docs/, run with the real binary and
 # compared with the text (tests/doccheck.py; docs/README.md, "Checked

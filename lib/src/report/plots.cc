@@ -12,6 +12,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <numeric>
 
 #include "io/temporary_file.h"
@@ -382,6 +383,10 @@ Draw ContourFigure(const FigureInputs& inputs) {
 // Renders `draw` with `device` into `path` (which exists: mkstemp made it).
 Status RenderFile(const char* device, const std::string& path, const PlotOptions& options,
                   const Draw& draw) {
+  // PLplot's stream table and abort handler are the process's: one figure
+  // at a time (a batch renders its rows' figures from several threads).
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
   AbortMessage().clear();
   plsabort(OnPlplotAbort);
   {

@@ -1,0 +1,365 @@
+// tirefit batch: a manifest's fits on a pool of threads, a summary of each.
+
+#include <sys/stat.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <thread>
+#include <vector>
+
+#include <gflags/gflags.h>
+
+#include "batch_progress.h"
+#include "batch_summary.h"
+#include "commands.h"
+#include "dataset_cache.h"
+#include "pipeline.h"
+#include "text_table.h"
+
+namespace tirefit::cli {
+namespace {
+
+// fit's flags a manifest may not set, and why.
+constexpr std::pair<const char*, const char*> kNotPerRow[] = {
+    {"format", "the batch prints its summary, not each fit's report"},
+    {"threads", "give the batch --threads: each fit runs on one thread"},
+    {"progress", "give the batch --progress"},
+    {"plan", "a staged fit runs with tirefit fit --plan"},
+};
+
+// The columns whose cells name files a row writes.
+constexpr const char* kOutputColumns[] = {"json", "tir-out", "residuals"};
+
+// One manifest row, ready to run or already settled (an input error, or
+// resumed from its outputs).
+struct Job {
+  const TextTable::Row* row = nullptr;
+  Settings flags;
+  bool run = false;
+  BatchRow result;
+};
+
+// The cell of `column` (dashes or underscores as the header spells it), ""
+// when the manifest has no such column.
+std::string Cell(const TextTable& manifest, const TextTable::Row& row, const std::string& column) {
+  for (const std::string& spelling : {column, [&] {
+         std::string other = column;
+         for (char& c : other) c = c == '-' ? '_' : c;
+         return other;
+       }()}) {
+    const int j = manifest.Find(spelling);
+    if (j >= 0) return row.cells[static_cast<size_t>(j)];
+  }
+  return "";
+}
+
+Status ParseShard(const std::string& text, int* k, int* n) {
+  *k = 0;
+  *n = 1;
+  if (text.empty()) return Status::Ok();
+  const size_t slash = text.find('/');
+  char* end = nullptr;
+  const long first = std::strtol(text.c_str(), &end, 10);
+  const bool k_ok = slash != std::string::npos && end == text.c_str() + slash && slash > 0;
+  const long second = k_ok ? std::strtol(text.c_str() + slash + 1, &end, 10) : 0;
+  if (!k_ok || *end != '\0' || slash + 1 == text.size() || second < 1 || second > 1000000 ||
+      first < 0 || first >= second) {
+    return Status::InvalidInput("--shard: '" + text + "' is not K/N with 0 <= K < N");
+  }
+  *k = static_cast<int>(first);
+  *n = static_cast<int>(second);
+  return Status::Ok();
+}
+
+Status CheckSummaryPath(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (path.empty() || extension == ".csv" || extension == ".json") return Status::Ok();
+  return Status::InvalidInput("--summary: " + path + ": name a .csv or a .json file");
+}
+
+// The header: id and data, then fit's flags a row may set.
+Status CheckColumns(const TextTable& manifest, const Command& fit) {
+  const std::string where = manifest.source + ":1: ";
+  for (const char* required : {"id", "data"}) {
+    if (manifest.Find(required) < 0) {
+      return Status::InvalidInput(where + "no '" + required + "' column (a manifest has id, data "
+                                  "and any of fit's flags without dashes)");
+    }
+  }
+  for (const std::string& column : manifest.columns) {
+    if (column == "id") continue;
+    Status status = CheckFlagName(fit, column);
+    if (!status.ok()) return Status::InvalidInput(where + "column '" + column + "': " + status.message());
+    for (const auto& [flag, why] : kNotPerRow) {
+      std::string underscored = column;
+      for (char& c : underscored) c = c == '-' ? '_' : c;
+      if (underscored == flag) {
+        return Status::InvalidInput(where + "column '" + column + "': not a row's flag (" + why + ")");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+// Every id present and unique; no file written by two rows, or written by
+// one and read by another, or the summary.
+Status CheckRows(const TextTable& manifest, const std::string& summary) {
+  std::map<std::string, int64_t> ids;
+  std::map<std::string, std::string> outputs;  // normal path -> "LINE: column"
+  if (!summary.empty()) outputs[std::filesystem::path(summary).lexically_normal()] = "--summary";
+  for (const TextTable::Row& row : manifest.rows) {
+    const std::string line = manifest.source + ":" + std::to_string(row.line);
+    const std::string id = Cell(manifest, row, "id");
+    if (id.empty()) return Status::InvalidInput(line + ": the row has no id");
+    const auto [it, fresh] = ids.emplace(id, row.line);
+    if (!fresh) {
+      return Status::InvalidInput(line + ": id '" + id + "' is also the id of line " +
+                                  std::to_string(it->second));
+    }
+    for (const char* column : kOutputColumns) {
+      const std::string cell = Cell(manifest, row, column);
+      if (cell.empty()) continue;
+      const std::string path = std::filesystem::path(cell).lexically_normal();
+      const auto [other, added] = outputs.emplace(path, line + ": " + column);
+      if (!added) {
+        return Status::InvalidInput(line + ": " + column + " '" + cell + "' is also written by " +
+                                    other->second + " (one would overwrite the other)");
+      }
+    }
+  }
+  for (const TextTable::Row& row : manifest.rows) {
+    const std::string data = Cell(manifest, row, "data");
+    const auto it = outputs.find(std::filesystem::path(data).lexically_normal());
+    if (!data.empty() && it != outputs.end()) {
+      return Status::InvalidInput(manifest.source + ":" + std::to_string(row.line) + ": data '" +
+                                  data + "' is written by " + it->second);
+    }
+  }
+  return Status::Ok();
+}
+
+// The row's flags as fit parses them from a command line (the same checks,
+// the same messages), over fit's defaults; each fit on one thread.
+Status RowSettings(const TextTable& manifest, const TextTable::Row& row, const Command& fit,
+                   Settings* flags) {
+  std::vector<std::string> arguments;
+  for (size_t j = 0; j < manifest.columns.size(); ++j) {
+    if (manifest.columns[j] == "id" || row.cells[j].empty()) continue;
+    arguments.push_back("--" + manifest.columns[j] + "=" + row.cells[j]);
+  }
+  if (Cell(manifest, row, "data").empty()) return Status::InvalidInput("data: empty (required)");
+  if (Cell(manifest, row, "data") == "-") {
+    return Status::InvalidInput("data: '-' (standard input) is not a batch row's file");
+  }
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  gflags::FlagSaver defaults;  // the next row starts from the defaults again
+  bool help = false;
+  Status status = ParseFlags(fit, static_cast<int>(argv.size()), argv.data(), 0, &help);
+  if (!status.ok()) return status;
+  *flags = Settings::FromFlags();
+  flags->threads = 1;
+  flags->progress = false;
+  return Status::Ok();
+}
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0;
+}
+
+// --resume: a row whose json reports a converged fit and whose other
+// outputs exist is settled from its json.
+bool Resume(const Settings& flags, Job* job) {
+  if (flags.json.empty() || !Exists(flags.json)) return false;
+  for (const std::string* output : {&flags.tir_out, &flags.residuals}) {
+    if (!output->empty() && !Exists(*output)) return false;
+  }
+  std::string text;
+  if (!ReadFileToString(flags.json, &text).ok()) return false;
+  BatchRow row;
+  row.id = job->result.id;
+  if (!ReadFitReport(text, flags.json, &row).ok()) return false;
+  const auto json = nlohmann::json::parse(text, nullptr, false);
+  if (!json.value("converged", false)) return false;
+  row.seconds = json.value("seconds", 0.0);
+  row.status = StatusOfExitCode(0);
+  job->result = std::move(row);
+  return true;
+}
+
+// The jobs of the rows this shard runs, in manifest order.
+std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int shard, int shards,
+                          bool resume, int* resumed) {
+  std::vector<Job> jobs;
+  *resumed = 0;
+  for (size_t i = static_cast<size_t>(shard); i < manifest.rows.size();
+       i += static_cast<size_t>(shards)) {
+    Job job;
+    job.row = &manifest.rows[i];
+    job.result.id = Cell(manifest, *job.row, "id");
+    Status status = RowSettings(manifest, *job.row, fit, &job.flags);
+    if (!status.ok()) {
+      job.result.exit_code = ExitCode(status);
+      job.result.status = StatusOfExitCode(job.result.exit_code);
+      job.result.message = manifest.source + ":" + std::to_string(job.row->line) + ": " +
+                           status.message();
+    } else if (resume && Resume(job.flags, &job)) {
+      ++*resumed;
+    } else {
+      job.run = true;
+    }
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+// Runs `job`'s fit, its messages and report kept for its summary line.
+void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
+  Console console = Console::Capturing();
+  std::string report;
+  const Run run{job->flags, console, datasets, &report};
+  const auto start = std::chrono::steady_clock::now();
+  const int code = fit.run(run);
+  datasets->Release(DataKey(job->flags));
+  BatchRow& result = job->result;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.exit_code = code;
+  result.status = StatusOfExitCode(code);
+  for (const std::string& message : console.messages()) {
+    if (code == 0 || message.rfind("note: ", 0) == 0) continue;
+    result.message += (result.message.empty() ? "" : "; ") + message;
+  }
+  if (!report.empty()) ReadFitReport(report, result.id, &result);  // our own JSON: it reads
+}
+
+// Runs the jobs that run on `threads` threads, each taking the next job in
+// manifest order.
+void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
+  DatasetCache datasets;
+  std::vector<Job*> pending;
+  for (Job& job : *jobs) {
+    if (!job.run) continue;
+    datasets.AddUse(DataKey(job.flags));
+    pending.push_back(&job);
+  }
+  BatchProgress progress(static_cast<int64_t>(pending.size()), show_progress);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < pending.size(); i = next++) {
+      RunJob(fit, &datasets, pending[i]);
+      progress.RowDone(pending[i]->result.exit_code != 0);
+    }
+  };
+  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(pending.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  progress.Finish();
+}
+
+// Writes --summary (all or nothing) and prints the table; the worst exit
+// code of the rows, or 2 if the summary cannot be written.
+int Report(const Run& run, const std::vector<BatchRow>& rows) {
+  std::vector<FileContents> files;
+  if (!run.flags.summary.empty()) {
+    const bool json = std::filesystem::path(run.flags.summary).extension() == ".json";
+    files.push_back({run.flags.summary, json ? FormatSummaryJson(rows) : FormatSummaryCsv(rows)});
+  }
+  const int code = Emit(run, files, FormatSummaryTable(rows));
+  return code != 0 ? code : WorstExitCode(rows);
+}
+
+Status ReadManifest(const Run& run, TextTable* manifest) {
+  if (run.flags.manifest.empty()) {
+    return Status::InvalidInput("--manifest: required (a CSV, one fit per row)");
+  }
+  if (run.flags.manifest == "-") {
+    return Status::InvalidInput("--manifest: a file, not standard input");
+  }
+  return ReadTextTable(run.flags.manifest, manifest);
+}
+
+// --merge: the shards' summaries in the manifest's order, each row once.
+int RunMerge(const Run& run) {
+  TextTable manifest;
+  Status status = ReadManifest(run, &manifest);
+  if (status.ok() && run.flags.summary.empty()) {
+    status = Status::InvalidInput("--summary: required with --merge (the merged summary)");
+  }
+  if (status.ok() && (run.flags.resume || !run.flags.shard.empty())) {
+    status = Status::InvalidInput("--merge: not used with --resume or --shard");
+  }
+  if (status.ok()) status = CheckSummaryPath(run.flags.summary);
+  if (status.ok()) status = CheckRows(manifest, "");
+  if (!status.ok()) return run.console.Fail(status);
+  std::map<std::string, BatchRow> merged;
+  std::map<std::string, std::string> from;
+  for (const std::string& path : SplitCommaList(run.flags.merge)) {
+    std::string text;
+    std::vector<BatchRow> rows;
+    status = ReadFileToString(path, &text);
+    if (status.ok()) status = ParseSummary(text, path, &rows);
+    if (!status.ok()) return run.console.Fail(Status(status.code(), "--merge: " + status.message()));
+    for (BatchRow& row : rows) {
+      const auto [it, fresh] = from.emplace(row.id, path);
+      if (!fresh) {
+        return run.console.Fail(Status::InvalidInput("--merge: " + path + ": row '" + row.id +
+                                                     "' is also in " + it->second));
+      }
+      merged[row.id] = std::move(row);
+    }
+  }
+  std::vector<BatchRow> rows;
+  for (const TextTable::Row& row : manifest.rows) {
+    const std::string id = Cell(manifest, row, "id");
+    const auto it = merged.find(id);
+    if (it == merged.end()) {
+      return run.console.Fail(Status::InvalidInput(
+          "--merge: row '" + id + "' (" + manifest.source + ":" + std::to_string(row.line) +
+          ") is in none of the summaries (a shard missing?)"));
+    }
+    rows.push_back(std::move(it->second));
+    merged.erase(it);
+  }
+  if (!merged.empty()) {
+    return run.console.Fail(Status::InvalidInput("--merge: row '" + merged.begin()->first +
+                                                 "' of " + from[merged.begin()->first] +
+                                                 " is not in " + manifest.source));
+  }
+  return Report(run, rows);
+}
+
+}  // namespace
+
+int RunBatch(const Run& run) {
+  if (!run.flags.merge.empty()) return RunMerge(run);
+  const Command& fit = *FindCommand("fit");
+  TextTable manifest;
+  int shard = 0, shards = 1;
+  Status status = ReadManifest(run, &manifest);
+  if (status.ok()) status = ParseShard(run.flags.shard, &shard, &shards);
+  if (status.ok()) status = CheckSummaryPath(run.flags.summary);
+  if (status.ok() && run.flags.threads < 0) status = Status::InvalidInput("--threads: must be >= 0");
+  if (status.ok()) status = CheckColumns(manifest, fit);
+  if (status.ok()) status = CheckRows(manifest, run.flags.summary);
+  if (!status.ok()) return run.console.Fail(status);
+  int resumed = 0;
+  std::vector<Job> jobs = MakeJobs(manifest, fit, shard, shards, run.flags.resume, &resumed);
+  if (resumed > 0) {
+    run.console.Say("batch: " + std::to_string(resumed) + " of " + std::to_string(jobs.size()) +
+                    " rows resumed from their outputs");
+  }
+  const int threads = run.flags.threads > 0
+                          ? run.flags.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  RunJobs(fit, threads, run.flags.progress, &jobs);
+  std::vector<BatchRow> rows;
+  for (Job& job : jobs) rows.push_back(std::move(job.result));
+  return Report(run, rows);
+}
+
+}  // namespace tirefit::cli

@@ -1,0 +1,47 @@
+#include "dataset_cache.h"
+
+#include <glog/logging.h>
+
+namespace tirefit::cli {
+
+std::string DatasetCache::Key(const std::string& path, const std::string& options) {
+  return path + '\0' + options;
+}
+
+void DatasetCache::AddUse(const std::string& key) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<Entry>& entry = entries_[key];
+  if (entry == nullptr) entry = std::make_unique<Entry>();
+  ++entry->uses;
+}
+
+DatasetCache::Entry* DatasetCache::Find(const std::string& key) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = entries_.find(key);
+  CHECK(it != entries_.end()) << "DatasetCache::Get of a key without AddUse";
+  return it->second.get();
+}
+
+Status DatasetCache::Get(const std::string& key, const std::string& path,
+                         const DataFileOptions& options, std::shared_ptr<const Dataset>* dataset) {
+  Entry* entry = Find(key);
+  std::call_once(entry->read, [&] {
+    auto read = std::make_shared<Dataset>();
+    entry->status = ReadDataFile(path, options, read.get());
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (entry->status.ok()) entry->dataset = std::move(read);
+  });
+  std::lock_guard<std::mutex> lock(mutex_);
+  CHECK(entry->uses > 0) << "DatasetCache::Get after the last Release";
+  *dataset = entry->dataset;
+  return entry->status;
+}
+
+void DatasetCache::Release(const std::string& key) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Entry* entry = entries_.at(key).get();
+  CHECK(entry->uses > 0) << "DatasetCache::Release without a use";
+  if (--entry->uses == 0) entry->dataset.reset();
+}
+
+}  // namespace tirefit::cli

@@ -1,0 +1,51 @@
+#ifndef TIREFIT_APPS_DATASET_CACHE_H_
+#define TIREFIT_APPS_DATASET_CACHE_H_
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "tirefit/io/data_file.h"
+#include "tirefit/io/dataset.h"
+
+namespace tirefit::cli {
+
+/// The data files of a batch, each read once however many rows use it, and
+/// released when the last of those rows is done. A file is known by its path
+/// and the options that read it (the same path read with other units is
+/// another entry). Get and Release may be called from several threads.
+class DatasetCache {
+ public:
+  /// The key of `path` read with `options`.
+  static std::string Key(const std::string& path, const std::string& options);
+
+  /// Counts one more row that will Get `key`. Call for every row before
+  /// the rows run.
+  void AddUse(const std::string& key);
+
+  /// The file of `key`: read (ReadDataFile) by the first caller, while
+  /// later callers wait for it; every caller gets the same dataset, or the
+  /// same error.
+  Status Get(const std::string& key, const std::string& path, const DataFileOptions& options,
+             std::shared_ptr<const Dataset>* dataset);
+
+  /// One row of `key` is done with it; the last frees the dataset.
+  void Release(const std::string& key);
+
+ private:
+  struct Entry {
+    std::once_flag read;
+    Status status;
+    std::shared_ptr<const Dataset> dataset;
+    int uses = 0;
+  };
+  Entry* Find(const std::string& key);
+
+  std::mutex mutex_;  ///< Guards entries_ and each entry's uses and dataset pointer.
+  std::map<std::string, std::unique_ptr<Entry>> entries_;
+};
+
+}  // namespace tirefit::cli
+
+#endif  // TIREFIT_APPS_DATASET_CACHE_H_
