@@ -74,4 +74,12 @@ if(NOT TIREFIT_SANITIZE)
   add_test(NAME doc_examples COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doccheck.py
     --tirefit=$<TARGET_FILE:tirefit_cli> --root=${PROJECT_SOURCE_DIR})
   set_tests_properties(doc_examples PROPERTIES TIMEOUT 300)
+  # The check itself, on a page made to fail (tests/data/doccheck/stale.md):
+  # its escapes match, a stale output and a command without a prompt are
+  # reported with the page's line and a diff, a skipped session is not run.
+  add_test(NAME doc_examples_report_stale_output COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/doccheck.py --tirefit=$<TARGET_FILE:tirefit_cli>
+    --root=${PROJECT_SOURCE_DIR} tests/data/doccheck/stale.md)
+  set_tests_properties(doc_examples_report_stale_output PROPERTIES PASS_REGULAR_EXPRESSION
+    "^tests/data/doccheck/stale.md:34: a tirefit command without a `\\$ ` prompt[^\n]*\n\ntests/data/doccheck/stale.md:20: \\$ tirefit --version\n--- tests/data/doccheck/stale.md:21 \\(expected\\)\n\\+\\+\\+ actual output\n@@ -1 \\+1 @@\n-tirefit 0.0.9\n\\+tirefit ${PROJECT_VERSION}\n\ndoccheck: 3 commands checked, 2 problems \\(above\\)\n$")
 endif()
