@@ -219,20 +219,21 @@ std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int sha
 // Runs `job`'s fit, its messages and report kept for its summary line.
 void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
   Console console = Console::Capturing();
-  std::string report;
-  const Run run{job->flags, console, datasets, &report};
+  BatchRow& result = job->result;
+  const Run run{job->flags, console, datasets, &result};
   const auto start = std::chrono::steady_clock::now();
   const int code = fit.run(run);
   datasets->Release(DataKey(job->flags));
-  BatchRow& result = job->result;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.exit_code = code;
   result.status = StatusOfExitCode(code);
+  // Why it failed, before the warnings RecordFit gave.
+  std::string failure;
   for (const std::string& message : console.messages()) {
     if (code == 0 || message.rfind("note: ", 0) == 0) continue;
-    result.message += (result.message.empty() ? "" : "; ") + message;
+    failure += (failure.empty() ? "" : "; ") + message;
   }
-  if (!report.empty()) ReadFitReport(report, result.id, &result);  // our own JSON: it reads
+  if (!failure.empty()) result.message = failure + (result.message.empty() ? "" : "; " + result.message);
 }
 
 // Runs the jobs that run on `threads` threads, each taking the next job in

@@ -139,6 +139,19 @@ Status ReadFitReport(const std::string& text, const std::string& source, BatchRo
   return Status::Ok();
 }
 
+void RecordFit(const RunReport& report, BatchRow* row) {
+  const FitSummary& fit = *report.fit;
+  row->chi2 = fit.stats.chi2;
+  row->rms = fit.stats.rms;
+  row->iterations = fit.iterations;
+  row->params = Json::object();
+  for (int i : ReportedParameters(report)) {
+    row->params[report.model->parameters[static_cast<size_t>(i)].name] =
+        fit.parameters[static_cast<size_t>(i)];
+  }
+  for (const std::string& warning : ReportWarnings(report)) AddMessage("warning: " + warning, row);
+}
+
 std::string FormatSummaryCsv(const std::vector<BatchRow>& rows) {
   std::string text;
   for (const char* column : kColumns) text += std::string(text.empty() ? "" : ",") + column;

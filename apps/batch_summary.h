@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "text_table.h"
+#include "tirefit/report/reporter.h"
 #include "tirefit/status.h"
 
 namespace tirefit::cli {
@@ -38,6 +39,11 @@ std::string StatusOfExitCode(int exit_code);
 /// (what `tirefit fit --json` writes) into `row`; kInvalidInput naming
 /// `source` when the text is not such a report.
 Status ReadFitReport(const std::string& json, const std::string& source, BatchRow* row);
+
+/// The χ², RMS, iterations, parameters and warnings of the fit of
+/// `report` (which has one) into `row`, as ReadFitReport reads them from
+/// the report's JSON.
+void RecordFit(const RunReport& report, BatchRow* row);
 
 /// The summary as CSV: id,status,exit_code,chi2,rms,iterations,seconds,message;
 /// numbers in the shortest form that reads back exactly, empty where absent.

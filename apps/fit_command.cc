@@ -123,7 +123,6 @@ int PublishPlan(const Run& run, const Inputs& inputs, const FitPlan& plan, const
   const bool converged = results.size() == plan.stages.size() && results.back().fit.converged;
   const std::string json = PlanJson(run, inputs, plan, results, converged);
   if (!run.flags.json.empty()) files.push_back({run.flags.json, json});
-  if (run.report_json != nullptr) *run.report_json = json;
   const std::string text = run.flags.format == "json"  ? json
                            : run.flags.format == "csv" ? PlanCsv(inputs, results)
                                                    : PlanConsole(inputs, plan, results, converged);

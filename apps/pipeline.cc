@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "batch_summary.h"
 #include "command_line.h"
 #include "conditioning.h"
 #include "dataset_cache.h"
@@ -315,11 +316,8 @@ int Emit(const Run& run, const std::vector<FileContents>& files, const std::stri
 }
 
 int Publish(const Run& run, const RunReport& report, std::vector<FileContents> files, StagedFigures* figures) {
-  if (!run.flags.json.empty() || run.report_json != nullptr) {
-    const std::string json = JsonReporter().Format(report);
-    if (!run.flags.json.empty()) files.push_back({run.flags.json, json});
-    if (run.report_json != nullptr) *run.report_json = json;
-  }
+  if (!run.flags.json.empty()) files.push_back({run.flags.json, JsonReporter().Format(report)});
+  if (run.row != nullptr && report.fit != nullptr) RecordFit(report, run.row);
   const int code = Emit(run, files, MakeReporter(run.flags.format)->Format(report), figures);
   if (code != 0) return code;
   if (report.fit != nullptr && !report.fit->converged) {

@@ -44,8 +44,9 @@ const std::vector<ChannelStats>& ReportChannels(const RunReport& report) {
   return report.fit != nullptr ? report.fit->channels : report.grid->channels;
 }
 
-// The parameters a report lists, in schema order.
-std::vector<int> ShownParameters(const RunReport& report) {
+}  // namespace
+
+std::vector<int> ReportedParameters(const RunReport& report) {
   const ModelInfo& model = *report.model;
   std::vector<bool> shown(static_cast<size_t>(model.num_parameters()),
                           model.num_parameters() <= kShowAllParameters);
@@ -64,6 +65,8 @@ std::vector<int> ShownParameters(const RunReport& report) {
   }
   return indices;
 }
+
+namespace {
 
 // The unit of the fitted quantity: the channel's when one is fitted.
 std::string ObjectiveUnit(const RunReport& report) {
@@ -97,10 +100,9 @@ std::string FittedValue(const FitSummary& fit, int parameter) {
   return value + (std::isnan(error) ? " (not identifiable)" : " +/- " + Printf("%.3g", error));
 }
 
+}  // namespace
 
-// Lines that warn of results that look wrong: a parameter on a bound, a fit
-// that explains almost nothing, a grid optimum on the grid's edge.
-std::vector<std::string> Warnings(const RunReport& report) {
+std::vector<std::string> ReportWarnings(const RunReport& report) {
   const ModelInfo& model = *report.model;
   std::vector<std::string> warnings;
   if (report.grid != nullptr) {
@@ -137,6 +139,8 @@ std::vector<std::string> Warnings(const RunReport& report) {
   }
   return warnings;
 }
+
+namespace {
 
 Json ParametersJson(const ModelInfo& model, const std::vector<int>& shown,
                     const std::vector<double>& values) {
@@ -178,7 +182,7 @@ Json ChannelsJson(const std::vector<ChannelStats>& channels) {
 Json GridJson(const RunReport& report) {
   const ModelInfo& model = *report.model;
   const GridSearchSummary& grid = *report.grid;
-  const std::vector<int> shown = ShownParameters(report);
+  const std::vector<int> shown = ReportedParameters(report);
   Json trace = Json::array();
   for (const GridImprovement& step : grid.trace) {
     trace.push_back({{"chi2", step.chi2}, {"params", ParametersJson(model, grid.searched.size() < shown.size() ? grid.searched : shown, step.parameters)}});
@@ -260,7 +264,7 @@ std::string DescribeWeighting(const FitWeighting& weighting, int64_t rows) {
 Json FitJson(const RunReport& report) {
   const ModelInfo& model = *report.model;
   const FitSummary& fit = *report.fit;
-  const std::vector<int> shown = ShownParameters(report);
+  const std::vector<int> shown = ReportedParameters(report);
   Json json = {{"params", ParametersJson(model, shown, fit.parameters)}};
   AddStats(fit.stats, &json);
   json["initial_chi2"] = fit.initial_chi2;
@@ -316,7 +320,7 @@ std::vector<Row> Rows(const RunReport& report) {
                  const std::function<std::string()>& fit_text) {
     rows.push_back({label, grid ? grid_text() : "", fit ? fit_text() : ""});
   };
-  for (int i : ShownParameters(report)) {
+  for (int i : ReportedParameters(report)) {
     const size_t p = static_cast<size_t>(i);
     add(model.parameters[p].name, [&] { return FormatShortest(grid->parameters[p]); },
         [&] { return FittedValue(*fit, i); });
@@ -489,7 +493,7 @@ std::string ConsoleReporter::Format(const RunReport& report) const {
   if (report.seeding != nullptr && !report.seeding->candidates.empty()) PrintSeeding(*report.seeding, out);
   for (const std::string& note : report.notes) out << "\nNote: " << note;
   if (!report.notes.empty()) out << "\n";
-  for (const std::string& warning : Warnings(report)) out << "\nWarning: " << warning << "\n";
+  for (const std::string& warning : ReportWarnings(report)) out << "\nWarning: " << warning << "\n";
   return out.str();
 }
 
@@ -513,7 +517,7 @@ std::string JsonReporter::Format(const RunReport& report) const {
     for (const auto& item : half.items()) json[item.key()] = item.value();
   }
   json["notes"] = report.notes;
-  json["warnings"] = Warnings(report);
+  json["warnings"] = ReportWarnings(report);
   // A path need not be UTF-8; JSON must be. Invalid bytes become U+FFFD
   // instead of an exception.
   return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
@@ -537,7 +541,7 @@ std::string CsvReporter::Format(const RunReport& report) const {
     out << label << (grid ? "," + grid_cell : "") << (fit ? "," + fit_cell : "") << "\n";
   };
   const auto none = [] { return std::string(); };
-  const std::vector<int> shown = ShownParameters(report);
+  const std::vector<int> shown = ReportedParameters(report);
   for (int i : shown) {
     const size_t p = static_cast<size_t>(i);
     line(model.parameters[p].name, [&] { return number(grid->parameters[p]); },

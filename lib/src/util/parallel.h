@@ -11,7 +11,9 @@ namespace tirefit {
 /// The number of threads to use for a requested count (0: every core).
 inline int ResolveThreadCount(int requested) {
   if (requested > 0) return requested;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // glibc reads /sys for hardware_concurrency on every call: once a process.
+  static const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return cores;
 }
 
 /// Threads for `work` units: at most `requested` (0: every core), and no

@@ -39,6 +39,17 @@ struct RunReport {
 /// in range). kInvalidInput says what does not match.
 Status CheckRunReport(const RunReport& report);
 
+/// The parameters a report lists, in schema order: every used one of a
+/// model with few, else the fit's free and unidentifiable ones and the
+/// grid's searched ones. The report must pass CheckRunReport.
+std::vector<int> ReportedParameters(const RunReport& report);
+
+/// Lines that warn of results that look wrong: a parameter on a bound, a
+/// fit that explains almost nothing (R^2 < 0.1), a channel whose measured
+/// values are all the same, a grid's best cell on the grid's edge. The
+/// report must pass CheckRunReport.
+std::vector<std::string> ReportWarnings(const RunReport& report);
+
 /// Turns a RunReport into text. One interface, several formats, in the
 /// manner of Google Benchmark's reporters. A report CheckRunReport refuses
 /// formats as "".
