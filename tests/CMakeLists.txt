@@ -64,6 +64,10 @@ tirefit_add_test(cli_conditioning_test)
 add_dependencies(cli_conditioning_test tirefit_cli)
 tirefit_add_test(cli_batch_test)
 add_dependencies(cli_batch_test tirefit_cli)
+# The sharding recipes of docs/batch.md (GNU parallel, a Slurm array) as
+# written: their merged summaries must equal one process's.
+add_test(NAME batch_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_recipes_test.sh
+  $<TARGET_FILE:tirefit_cli> ${PROJECT_SOURCE_DIR})
 
 # The shell sessions shown in README.md and docs/, run with the real binary and
 # compared with the text (tests/doccheck.py; docs/README.md, "Checked

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfast-float-dev
   libplplot-dev plplot-driver-cairo
   python3 python3-numpy python3-scipy
+  parallel
   clang libclang-rt-14-dev
 )
 
