@@ -63,8 +63,7 @@ MARKER = re.compile(r"^\s*<!--\s*doccheck:\s*(\S+)(.*?)(-->)?\s*$")
 class Command:
     """One `$ ` command of a session, or one hidden setup command."""
 
-    def __init__(self, path, line, text, expected, setup=False):
-        self.path = path          # the Markdown file, relative to the root
+    def __init__(self, line, text, expected, setup=False):
         self.line = line          # 1-based line of the `$ ` (or the marker)
         self.text = text          # the shell command
         self.expected = expected  # expected output lines
@@ -93,19 +92,8 @@ def parse_markdown(path, lines):
                                       "closing --> on the same line")
                 skip_reason = rest
             elif kind == "setup":
-                start = i
-                body = [rest] if rest else []
-                while not closed:
-                    i += 1
-                    if i == len(lines):
-                        raise MarkerError(f"{path}:{start + 1}: 'doccheck: setup' without -->")
-                    text = lines[i]
-                    closed = text.rstrip().endswith("-->")
-                    body.append(text.rstrip()[:-3] if closed else text)
-                script = "\n".join(b for b in body if b.strip())
-                if not script:
-                    raise MarkerError(f"{path}:{start + 1}: 'doccheck: setup' without commands")
-                commands.append(Command(path, start + 1, script, [], setup=True))
+                setup, i = read_setup(path, lines, i, rest, closed)
+                commands.append(setup)
             else:
                 raise MarkerError(f"{path}:{i + 1}: unknown marker 'doccheck: {kind}' "
                                   "(skip, setup)")
@@ -117,19 +105,14 @@ def parse_markdown(path, lines):
                 skip_reason = None  # a skip marker applies to the next fence only
             i += 1
             continue
-        indent, ticks = fence.group(1), fence.group(2)
+        indent = fence.group(1)
         body_start = i + 1
-        j = body_start
-        while j < len(lines):
-            close = FENCE.match(lines[j])
-            if close and close.group(2).startswith(ticks[0] * len(ticks)) and not close.group(3).strip():
-                break
-            j += 1
+        j = fence_end(lines, body_start, fence.group(2))
         body = [strip_indent(text, indent) for text in lines[body_start:j]]
         first = next((text for text in body if text.strip()), "")
         if skip_reason is None:
             if first.startswith("$ "):
-                commands.extend(parse_session(path, body_start, body))
+                commands.extend(parse_session(body_start, body))
             elif any(UNCHECKED_COMMAND.match(text) for text in body):
                 problems.append(f"{path}:{i + 1}: a tirefit command without a `$ ` prompt: "
                                 "show it as a session with its output, or say why it is not "
@@ -139,11 +122,38 @@ def parse_markdown(path, lines):
     return commands, problems
 
 
+def read_setup(path, lines, i, rest, closed):
+    """The setup command of the marker at lines[i], and the marker's last line."""
+    start = i
+    body = [rest] if rest else []
+    while not closed:
+        i += 1
+        if i == len(lines):
+            raise MarkerError(f"{path}:{start + 1}: 'doccheck: setup' without -->")
+        text = lines[i]
+        closed = text.rstrip().endswith("-->")
+        body.append(text.rstrip()[:-3] if closed else text)
+    script = "\n".join(b for b in body if b.strip())
+    if not script:
+        raise MarkerError(f"{path}:{start + 1}: 'doccheck: setup' without commands")
+    return Command(start + 1, script, [], setup=True), i
+
+
+def fence_end(lines, j, ticks):
+    """The index of the line closing a fence of `ticks` opened before lines[j]."""
+    while j < len(lines):
+        close = FENCE.match(lines[j])
+        if close and close.group(2).startswith(ticks) and not close.group(3).strip():
+            return j
+        j += 1
+    return j
+
+
 def strip_indent(text, indent):
     return text[len(indent):] if text.startswith(indent) else text.lstrip()
 
 
-def parse_session(path, first_line_index, body):
+def parse_session(first_line_index, body):
     """The commands of one session block; first_line_index is 0-based."""
     commands = []
     k = 0
@@ -161,7 +171,7 @@ def parse_session(path, first_line_index, body):
         while k < len(body) and not body[k].startswith("$ "):
             k += 1
         expected = [text.rstrip() for text in body[output_start:k]]
-        command = Command(path, line_number, "\n".join(parts), expected)
+        command = Command(line_number, "\n".join(parts), expected)
         command.output_range = (first_line_index + output_start, first_line_index + k)
         commands.append(command)
     return commands
@@ -203,24 +213,18 @@ def glob_to_regex(glob):
 
 
 def output_matches(expected, actual):
-    """Whether the actual lines match the expected ones, `...` lines included."""
-    memo = {}
-
-    def match(i, j):
-        key = (i, j)
-        if key in memo:
-            return memo[key]
-        if i == len(expected):
-            result = j == len(actual)
-        elif is_elision(expected[i]):
-            result = match(i + 1, j) or (j < len(actual) and match(i, j + 1))
-        else:
-            result = j < len(actual) and line_matches(expected[i], actual[j]) and match(i + 1, j + 1)
-        memo[key] = result
-        return result
-
-    sys.setrecursionlimit(max(10000, 4 * (len(expected) + len(actual))))
-    return match(0, 0)
+    """Whether the actual lines match the expected ones, elisions included."""
+    n, m = len(expected), len(actual)
+    # match[i][j]: expected[i:] matches actual[j:].
+    match = [[False] * (m + 1) for _ in range(n + 1)]
+    match[n][m] = True
+    for i in range(n - 1, -1, -1):
+        for j in range(m, -1, -1):
+            if is_elision(expected[i]):
+                match[i][j] = match[i + 1][j] or (j < m and match[i][j + 1])
+            else:
+                match[i][j] = j < m and match[i + 1][j + 1] and line_matches(expected[i], actual[j])
+    return match[0][0]
 
 
 def aligned_actual(expected, actual):
