@@ -211,7 +211,7 @@ std::string FormatSummaryTable(const std::vector<BatchRow>& rows) {
   }
   text += std::to_string(rows.size()) + (rows.size() == 1 ? " fit: " : " fits: ") +
           std::to_string(counts[0]) + " ok, " + std::to_string(counts[1]) + " failed, " +
-          std::to_string(counts[2]) + " input errors\n";
+          std::to_string(counts[2]) + (counts[2] == 1 ? " input error\n" : " input errors\n");
   return text;
 }
 

@@ -77,9 +77,9 @@ const Command kCommands[] = {
       TIREFIT_FIGURE_FLAGS, TIREFIT_CONDITIONING_FLAGS},
      &RunFit},
     {"batch",
-     "Runs many fits, one per row of a manifest CSV, on a pool of threads in one process (each "
-     "data file read once), with a progress bar on stderr, and prints a summary of every row "
-     "(--summary writes it to a file). A row that cannot run or whose fit fails is a line of the "
+     "Runs many fits, one per row of a manifest CSV, on every core. One process, each data "
+     "file read once, a progress bar on stderr, and a summary of every row on stdout (--summary "
+     "writes it to a file). A row that cannot run or whose fit fails is a line of the "
      "summary; the exit code is the worst of the rows'. --shard runs every N-th row, --merge "
      "joins the shards' summaries.",
      "tirefit batch --manifest=FILE.csv [--summary=OUT.csv|OUT.json] [--threads=N] [--resume]\n"
