@@ -29,6 +29,9 @@ class Console {
   /// Says the status's message; returns its exit code (ExitCode).
   int Fail(const Status& status);
 
+  /// Whether the report is dropped (a batch's row): no need to format it.
+  bool capturing() const { return capturing_; }
+
   /// What Say was given, in order, when capturing; else empty.
   const std::vector<std::string>& messages() const { return messages_; }
 

@@ -318,7 +318,9 @@ int Emit(const Run& run, const std::vector<FileContents>& files, const std::stri
 int Publish(const Run& run, const RunReport& report, std::vector<FileContents> files, StagedFigures* figures) {
   if (!run.flags.json.empty()) files.push_back({run.flags.json, JsonReporter().Format(report)});
   if (run.row != nullptr && report.fit != nullptr) RecordFit(report, run.row);
-  const int code = Emit(run, files, MakeReporter(run.flags.format)->Format(report), figures);
+  const std::string text =
+      run.console.capturing() ? "" : MakeReporter(run.flags.format)->Format(report);
+  const int code = Emit(run, files, text, figures);
   if (code != 0) return code;
   if (report.fit != nullptr && !report.fit->converged) {
     run.console.Say("the fit did not converge: " + report.fit->termination + ": " +

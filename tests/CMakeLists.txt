@@ -64,6 +64,9 @@ tirefit_add_test(cli_conditioning_test)
 add_dependencies(cli_conditioning_test tirefit_cli)
 tirefit_add_test(cli_batch_test)
 add_dependencies(cli_batch_test tirefit_cli)
+tirefit_add_test(dataset_cache_test)
+target_sources(dataset_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/dataset_cache.cc)
+target_include_directories(dataset_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 # The sharding recipes of docs/batch.md (GNU parallel, a Slurm array) as
 # written: their merged summaries must equal one process's.
 add_test(NAME batch_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_recipes_test.sh
