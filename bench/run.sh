@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every benchmark with its scipy/numpy peer, in one run:
-#   bench/run.sh            (about 5 minutes on 2 cores)
+#   bench/run.sh            (about 6 minutes on 2 cores)
 # Builds tirefit (Release) in build-bench/, makes the data with `tirefit
 # synth`, runs the Google Benchmark binaries and bench/peers/peers.py on the
 # same files and starts, and prints tirefit/peer ratios against the targets
@@ -72,3 +72,10 @@ grid128="A=9.5:9.75:0.0078125,B=30.5:31.5:0.0078125,P=2.25:2.5:0.0078125"
 } > "$out/peers.jsonl"
 
 /usr/bin/python3 "$root/bench/report.py" "$out"
+
+# As users run it: whole processes, wall against wall (issue 8).
+echo "end to end and a programme of small fits ..." >&2
+/usr/bin/python3 "$root/bench/peers/end_to_end.py" --tirefit="$tirefit" --data="$data/beckman-1m.csv" \
+  >"$out/end-to-end.jsonl"
+/usr/bin/python3 "$root/bench/peers/batch_loop.py" --tirefit="$tirefit" --dir="$data/programme" \
+  --files=1000 >"$out/batch.jsonl"
