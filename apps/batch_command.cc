@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -29,8 +30,9 @@ constexpr std::pair<const char*, const char*> kNotPerRow[] = {
     {"plan", "a staged fit runs with tirefit fit --plan"},
 };
 
-// The columns whose cells name files a row writes.
-constexpr const char* kOutputColumns[] = {"json", "tir-out", "residuals"};
+// The columns whose cells name files (plot: a directory of figures) a row
+// writes.
+constexpr const char* kOutputColumns[] = {"json", "tir-out", "residuals", "plot"};
 
 // One manifest row, ready to run or already settled (an input error, or
 // resumed from its outputs).
@@ -41,16 +43,17 @@ struct Job {
   BatchRow result;
 };
 
-// The cell of `column` (dashes or underscores as the header spells it), ""
+// `name` with underscores for dashes, as gflags spells a flag.
+std::string Underscored(std::string name) {
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+// The cell of `column` (spelt with dashes or underscores in the header), ""
 // when the manifest has no such column.
 std::string Cell(const TextTable& manifest, const TextTable::Row& row, const std::string& column) {
-  for (const std::string& spelling : {column, [&] {
-         std::string other = column;
-         for (char& c : other) c = c == '-' ? '_' : c;
-         return other;
-       }()}) {
-    const int j = manifest.Find(spelling);
-    if (j >= 0) return row.cells[static_cast<size_t>(j)];
+  for (size_t j = 0; j < manifest.columns.size(); ++j) {
+    if (Underscored(manifest.columns[j]) == Underscored(column)) return row.cells[j];
   }
   return "";
 }
@@ -88,14 +91,18 @@ Status CheckColumns(const TextTable& manifest, const Command& fit) {
                                   "and any of fit's flags without dashes)");
     }
   }
+  std::map<std::string, std::string> flags;  // each flag in one column
   for (const std::string& column : manifest.columns) {
     if (column == "id") continue;
+    const auto [it, fresh] = flags.emplace(Underscored(column), column);
+    if (!fresh) {
+      return Status::InvalidInput(where + "columns '" + it->second + "' and '" + column +
+                                  "' set the same flag");
+    }
     Status status = CheckFlagName(fit, column);
     if (!status.ok()) return Status::InvalidInput(where + "column '" + column + "': " + status.message());
     for (const auto& [flag, why] : kNotPerRow) {
-      std::string underscored = column;
-      for (char& c : underscored) c = c == '-' ? '_' : c;
-      if (underscored == flag) {
+      if (Underscored(column) == flag) {
         return Status::InvalidInput(where + "column '" + column + "': not a row's flag (" + why + ")");
       }
     }

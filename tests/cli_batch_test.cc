@@ -221,6 +221,8 @@ TEST_F(BatchTest, AnUnusableManifestIsRefusedBeforeAnyFit) {
        "m.csv:1: column 'max-iteration': fit: unknown flag --max-iteration; did you mean "
        "--max-iterations?"},
       {"id,data,threads\na," + data + ",2\n", "m.csv:1: column 'threads': not a row's flag"},
+      {"id,data,tir-out,tir_out\na," + data + ",a.tir,b.tir\n",
+       "m.csv:1: columns 'tir-out' and 'tir_out' set the same flag"},
       {"id,data\na," + data + "\na," + data + "\n", "m.csv:3: id 'a' is also the id of line 2"},
       {"id,data\n," + data + "\n", "m.csv:2: the row has no id"},
       {"id,data,json\na," + data + "," + json + "\nb," + data + "," + json + "\n",
