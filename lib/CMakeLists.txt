@@ -12,6 +12,7 @@ add_library(tirefit
   src/io/data_file.cc
   src/io/dataset.cc
   src/io/file_io.cc
+  src/io/file_text.cc
   src/io/tir_file.cc
   src/io/tir_units.cc
   src/io/ttc_file.cc

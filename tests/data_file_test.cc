@@ -200,6 +200,22 @@ TEST_P(BadTtcTest, IsRefusedNamingFileLineAndColumn) {
   EXPECT_EQ(dataset.num_columns(), 0);
 }
 
+// A reader that keeps only SA checks every other cell as strictly: the same
+// refusal, at the same line and column (DataFileOptions::columns).
+TEST_P(BadTtcTest, IsRefusedTheSameWhenOnlyOneColumnIsKept) {
+  const BadTtc& bad = GetParam();
+  Dataset full;
+  const Status expected = ParseTtc(bad.text, "run.dat", &full);
+  DataFileOptions options;
+  options.format = DataFormat::kTtc;
+  options.columns = {"SA"};
+  Dataset dataset;
+  const Status status = ParseDataFile(bad.text, "run.dat", options, &dataset);
+  EXPECT_EQ(status.code(), expected.code());
+  EXPECT_EQ(status.message(), expected.message());
+  EXPECT_EQ(dataset.num_columns(), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Hostile, BadTtcTest,
     ::testing::Values(
@@ -229,7 +245,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadTtc{"NumbersForChannels", "Run 1\n1 2\n3 4\n5 6\n", "run.dat:2:1: ",
                "holds numbers, not channel names"},
         BadTtc{"ControlByte", std::string("Run 1\nSA FZ\ndeg N\n1 \x01\n", 22), "run.dat:4:3: ",
-               "binary data"}),
+               "binary data"},
+        // Cells a reader that only checks a column must still tell apart
+        // from numbers: beyond the largest double, an exponent without
+        // digits, a lone sign or point, a number run into a letter.
+        BadTtc{"OverflowInASecondColumn", "Run 1\nSA FZ\ndeg N\n1 2\n1 1e400\n", "run.dat:5:3: ",
+               "column 'FZ': number out of the range of a double: '1e400'"},
+        BadTtc{"LongOverflowInASecondColumn",
+               "Run 1\nSA FZ\ndeg N\n1 " + std::string(320, '9') + "\n", "run.dat:4:3: ",
+               "column 'FZ': number out of the range of a double"},
+        BadTtc{"ExponentWithoutDigits", "Run 1\nSA FZ\ndeg N\n1 2e\n", "run.dat:4:3: ",
+               "column 'FZ': not a plain decimal number: '2e'"},
+        BadTtc{"LoneSign", "Run 1\nSA FZ\ndeg N\n1 -\n", "run.dat:4:3: ",
+               "column 'FZ': not a plain decimal number: '-'"},
+        BadTtc{"LonePoint", "Run 1\nSA FZ\ndeg N\n1 .\n", "run.dat:4:3: ",
+               "column 'FZ': not a plain decimal number: '.'"},
+        BadTtc{"NumberRunIntoALetter", "Run 1\nSA FZ\ndeg N\n1 2.5x\n", "run.dat:4:3: ",
+               "column 'FZ': not a plain decimal number: '2.5x'"}),
     [](const ::testing::TestParamInfo<BadTtc>& info) { return std::string(info.param.name); });
 
 // --------------------------------------------------------------- data file
@@ -302,6 +334,127 @@ TEST(DataFileTest, ReadsAFileAndRefusesAMissingOne) {
   EXPECT_EQ(d.format(), "TTC");
   std::remove(path.c_str());
   EXPECT_EQ(ReadDataFile(path, DataFileOptions(), &d).code(), StatusCode::kIoError);
+}
+
+// Writes `text` to a fresh file in the test's temporary folder.
+std::string WriteTemporaryFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  EXPECT_NE(file, nullptr);
+  if (file != nullptr) {
+    std::fwrite(text.data(), 1, text.size(), file);
+    std::fclose(file);
+  }
+  return path;
+}
+
+TEST(KeptColumnsTest, HoldTheSameValuesAndUnitsAsAFullRead) {
+  const std::string text = std::string(kTtcHeader) + kTtcRows;
+  const Dataset full = ParseTtcOk(text);
+  DataFileOptions options;
+  options.columns = {"FY", "SA", "alpha"};  // order is the file's; a name it lacks is no error
+  Dataset d;
+  const Status status = ParseDataFile(text, "run.dat", options, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(d.column_names(), (std::vector<std::string>{"SA", "FY"}));
+  EXPECT_EQ(d.column(0), full.column(3));
+  EXPECT_EQ(d.column(1), full.column(9));
+  EXPECT_EQ(d.unit(0), "deg");
+  EXPECT_EQ(d.unit_origin(0), full.unit_origin(3));
+  EXPECT_EQ(d.unit_origin(1), full.unit_origin(9));
+  EXPECT_EQ(d.RowLocation(1), "run.dat:5");
+}
+
+TEST(KeptColumnsTest, ColumnsNamedByUnitsAreKeptAndChecked) {
+  DataFileOptions options;
+  options.columns = {"slip"};
+  options.units = "fy:lbf";
+  Dataset d;
+  Status status = ParseDataFile("slip,fz,fy\n0.1,1000,5\n", "rig.csv", options, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"slip", "fy"}));
+  EXPECT_EQ(d.unit(1), "lbf");
+  options.units = "fq:lbf";  // as without the selection: the file has no such column
+  status = ParseDataFile("slip,fz,fy\n0.1,1000,5\n", "rig.csv", options, &d);
+  EXPECT_THAT(status.message(), StartsWith("--units: no column 'fq' in rig.csv"));
+}
+
+TEST(KeptColumnsTest, CsvCellsOfColumnsNotKeptAreCheckedAsStrictly) {
+  const std::vector<std::string> texts = {
+      "slip,fz,fy\n0.1,1e999,5\n", "slip,fz,fy\n0.1,,5\n", "slip,fz,fy\n0.1,1 0,5\n",
+      "slip,fz,fy\n0.1,\"x\",5\n", "slip,fz,fy\n0.1,0x10,5\n", "slip,fz,fy\n0.1,1000\n"};
+  DataFileOptions options;
+  options.columns = {"slip"};
+  for (const std::string& text : texts) {
+    Dataset full, kept;
+    const Status expected = ParseCsv(text, "rig.csv", &full);
+    const Status status = ParseDataFile(text, "rig.csv", options, &kept);
+    ASSERT_FALSE(expected.ok()) << text;
+    EXPECT_EQ(status.message(), expected.message()) << text;
+  }
+  // Every plain number form is accepted in a column not kept.
+  Dataset d;
+  const Status status =
+      ParseDataFile("slip,fz\n0.1,+.5\n0.2,1.\n0.3,-2e-3\n0.4,  7  \n", "rig.csv", options, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(d.column(0), (std::vector<double>{0.1, 0.2, 0.3, 0.4}));
+}
+
+// A file large enough to be read in parallel slices (1 MB a slice at
+// least): row i holds i, i/4 and -i, so every value is known exactly.
+std::string CountingCsv(int rows) {
+  std::string text = "a,b,c\n";
+  for (int i = 0; i < rows; ++i) {
+    text += std::to_string(i) + "," + FormatShortest(i / 4.0) + "," + std::to_string(-i) + "\n";
+  }
+  return text;
+}
+
+TEST(KeptColumnsTest, AFileReadInSlicesKeepsEveryRowInOrder) {
+  const int rows = 300000;  // about 6 MB
+  const std::string path = WriteTemporaryFile("kept_columns_test.csv", CountingCsv(rows) + "\n\n");
+  DataFileOptions options;
+  options.columns = {"b"};
+  Dataset d;
+  const Status status = ReadDataFile(path, options, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(d.num_columns(), 1);
+  ASSERT_EQ(d.num_rows(), rows);
+  for (int i = 0; i < rows; ++i) {
+    ASSERT_EQ(d.column(0)[static_cast<size_t>(i)], i / 4.0) << "row " << i;
+  }
+  Dataset all;
+  ASSERT_TRUE(ReadDataFile(path, DataFileOptions(), &all).ok());
+  EXPECT_EQ(all.column(1), d.column(0));
+  EXPECT_EQ(all.column(2)[static_cast<size_t>(rows - 1)], -(rows - 1));
+  std::remove(path.c_str());
+}
+
+TEST(KeptColumnsTest, AnErrorLateInAColumnNotKeptNamesItsLineAndColumn) {
+  std::string text = CountingCsv(300000);
+  // Row 250 000 is line 250 002; its cell of c starts after "250000,62500,".
+  const std::string row = "250000,62500,-250000\n";
+  const size_t at = text.find("\n" + row) + 1;
+  ASSERT_NE(at, std::string::npos + 1);
+  text.replace(at, row.size(), "250000,62500,-25x000\n");
+  const std::string path = WriteTemporaryFile("kept_columns_error_test.csv", text);
+  DataFileOptions options;
+  options.columns = {"a"};
+  Dataset d;
+  const Status status = ReadDataFile(path, options, &d);
+  EXPECT_EQ(status.message(),
+            path + ":250002:14: column 'c': not a plain decimal number: '-25x000'");
+  std::remove(path.c_str());
+}
+
+TEST(KeptColumnsTest, ColumnsForModelNamesTheMappedTheDefaultAndTheTtcColumns) {
+  // magic-trick: x (default column slip_ratio), fz (fz; a TTC file's FZ)
+  // and y (fx; no TTC channel stands for a variable named y), from
+  // model_variables.cc and TtcVariableColumns (keyed by variable name).
+  const ModelInfo& info = FindModel("magic-trick")->info();
+  EXPECT_EQ(ColumnsForModel(info, {{"x", "SA"}}),
+            (std::vector<std::string>{"SA", "fz", "FZ", "fx"}));
+  EXPECT_EQ(ColumnsForModel(info, {}), (std::vector<std::string>{"slip_ratio", "fz", "FZ", "fx"}));
 }
 
 // ------------------------------------------- conversion on load (MakeTireData)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tirefit/io/ttc_file.h"
 #include "tirefit/io/units.h"
 
 #include "util/numbers.h"
@@ -172,6 +173,23 @@ Status ParseColumnMap(const std::string& spec, const ModelInfo& model, ColumnMap
     }
   }
   return Status::Ok();
+}
+
+std::vector<std::string> ColumnsForModel(const ModelInfo& model, const ColumnMap& columns) {
+  std::vector<std::string> names;
+  auto add = [&](const VariableInfo& variable) {
+    const auto mapped = columns.find(variable.name);
+    if (mapped != columns.end()) {
+      names.push_back(mapped->second);
+      return;
+    }
+    names.push_back(variable.default_column);
+    const auto ttc = TtcVariableColumns().find(variable.name);
+    if (ttc != TtcVariableColumns().end()) names.push_back(ttc->second);
+  };
+  for (const VariableInfo& input : model.inputs) add(input);
+  for (const VariableInfo& channel : model.channels) add(channel);
+  return names;
 }
 
 Status MakeTireData(const Dataset& dataset, const ModelInfo& model, const ColumnMap& columns,

@@ -1,7 +1,8 @@
 #include "tirefit/io/csv.h"
 
 #include "io/csv_scanner.h"
-#include "tirefit/io/file_io.h"
+#include "io/file_text.h"
+#include "io/table_readers.h"
 #include "util/numbers.h"
 
 namespace tirefit {
@@ -9,7 +10,7 @@ namespace {
 
 // The most frequent of ',' ';' and tab outside quotes in the line that
 // starts at `begin` (',' when it holds none, and on ties in that order).
-char DetectDelimiter(const std::string& text, size_t begin) {
+char DetectDelimiter(std::string_view text, size_t begin) {
   const char candidates[] = {',', ';', '\t'};
   int64_t counts[3] = {0, 0, 0};
   bool quoted = false;
@@ -63,8 +64,8 @@ bool ParseCsvDelimiter(const std::string& name, char* delimiter) {
   return true;
 }
 
-Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset,
-                const CsvOptions& options) {
+Status ParseCsvTable(std::string_view text, const std::string& source, const CsvOptions& options,
+                     const TableReading& reading, Dataset* dataset) {
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidInput(source + ": " + error);
   const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 BOM
@@ -80,21 +81,31 @@ Status ParseCsv(const std::string& text, const std::string& source, Dataset* dat
   SkipComments(&header);
   layout.begin = header.position();
   layout.first_line = header.line();
+  layout.keep = KeepMask(layout.names, reading.columns);
+  layout.release = reading.release;
   std::vector<std::vector<double>> columns;
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
   *dataset = Dataset(source, layout.first_line);
+  size_t k = 0;
   for (size_t j = 0; j < layout.names.size(); ++j) {
-    dataset->AddColumn(layout.names[j], std::move(columns[j]));
+    if (layout.keep.empty() || layout.keep[j]) dataset->AddColumn(layout.names[j], std::move(columns[k++]));
   }
   return Status::Ok();
 }
 
+Status ParseCsv(const std::string& text, const std::string& source, Dataset* dataset,
+                const CsvOptions& options) {
+  return ParseCsvTable(text, source, options, {}, dataset);
+}
+
 Status ReadCsv(const std::string& path, Dataset* dataset, const CsvOptions& options) {
-  std::string text;
-  Status status = ReadFileToString(path, &text);
+  FileText file;
+  Status status = file.Open(path);
   if (!status.ok()) return status;
-  return ParseCsv(text, path, dataset, options);
+  TableReading reading;
+  reading.release = [&file](size_t begin, size_t end) { file.Release(begin, end); };
+  return ParseCsvTable(file.text(), path, options, reading, dataset);
 }
 
 std::string CsvCell(const std::string& text) {

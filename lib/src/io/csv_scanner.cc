@@ -1,7 +1,10 @@
 #include "io/csv_scanner.h"
 
+#include <algorithm>
+#include <cstring>
 #include <unordered_set>
 
+#include "util/huge_pages.h"
 #include "util/parallel.h"
 
 namespace tirefit {
@@ -44,9 +47,10 @@ Status FirstCellError(const CsvScanner& scanner, const Field& field, const std::
   return status;
 }
 
-// Reads one data row into `columns`.
+// Reads one data row: the value of name j goes to *out[j], or is only
+// checked when out[j] is null (a column not kept).
 Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
-               std::vector<std::vector<double>>* columns) {
+               const std::vector<double*>& out) {
   const size_t n = names.size();
   bool last = false;
   Field field;
@@ -57,15 +61,16 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
                                                    " (ragged or truncated row)");
     }
     double value = 0.0;
-    if (scanner->TryNumberCell(&value, &last)) {
-      (*columns)[j].push_back(value);
+    if (out[j] == nullptr ? scanner->TrySkipNumberCell(&last)
+                          : scanner->TryNumberCell(&value, &last)) {
+      if (out[j] != nullptr) *out[j] = value;
       continue;
     }
     Status status = scanner->NextField(&field, &last);
     if (!status.ok()) return status;
     status = ParseNumber(*scanner, field, names[j], &value);
     if (!status.ok()) return j == 0 ? FirstCellError(*scanner, field, names[0], status) : status;
-    (*columns)[j].push_back(value);
+    if (out[j] != nullptr) *out[j] = value;
   }
   if (!last) {  // the position is at the first cell too many
     return scanner->Error(scanner->column(), "expected " + std::to_string(n) +
@@ -78,19 +83,33 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
 // What one slice of the data lines held.
 struct Slice {
   Status status;
-  std::vector<std::vector<double>> columns;
+  int64_t rows = 0;
   bool has_content = false;     // a line that is not blank
   int64_t trailing_blank = -1;  // first line of the blank lines that end it
 };
 
-// Reads the data rows of text[begin, end), whose first line is `line`.
-Slice ReadSlice(const std::string& text, const std::string& source, size_t begin, size_t end,
-                int64_t line, const TableLayout& layout, size_t expected_rows) {
+// Text read before it is handed to TableLayout::release, in bytes.
+constexpr size_t kReleaseBytes = size_t{8} << 20;
+
+// Hands text[*released, pos) to `release` once it is kReleaseBytes long
+// (or `final`), and moves *released to pos.
+void ReleaseRead(const TableLayout& layout, size_t pos, bool final, size_t* released) {
+  if (!layout.release || pos <= *released || (!final && pos - *released < kReleaseBytes)) return;
+  layout.release(*released, pos);
+  *released = pos;
+}
+
+// Reads the data rows of text[begin, end), whose first line is `line`, into
+// `columns` (one per name, null for a column not kept; the row of line L at
+// index L - layout.first_line).
+Slice ReadSlice(std::string_view text, const std::string& source, size_t begin, size_t end,
+                int64_t line, const TableLayout& layout, const std::vector<double*>& columns) {
   Slice slice;
-  slice.columns.resize(layout.names.size());
-  for (auto& column : slice.columns) column.reserve(expected_rows);
+  std::vector<double*> out(columns.size(), nullptr);
   CsvScanner scanner(text, source, begin, end, line, layout.delimiter);
+  size_t released = begin;
   while (!scanner.AtEnd()) {
+    ReleaseRead(layout, scanner.position(), false, &released);
     if (scanner.LineIsBlank()) {
       if (slice.trailing_blank < 0) slice.trailing_blank = scanner.line();
       scanner.NextLine();
@@ -101,17 +120,45 @@ Slice ReadSlice(const std::string& text, const std::string& source, size_t begin
       return slice;
     }
     slice.has_content = true;
-    slice.status = ReadRow(&scanner, layout.names, &slice.columns);
+    const size_t row = static_cast<size_t>(scanner.line() - layout.first_line);
+    for (size_t j = 0; j < columns.size(); ++j) {
+      out[j] = columns[j] == nullptr ? nullptr : columns[j] + row;
+    }
+    slice.status = ReadRow(&scanner, layout.names, out);
     if (!slice.status.ok()) return slice;
+    ++slice.rows;
   }
+  ReleaseRead(layout, end, true, &released);
   return slice;
 }
 
 // Line ends in text[begin, end): LF, CRLF and a lone CR each count once.
-int64_t CountLineEnds(const std::string& text, size_t begin, size_t end) {
+int64_t CountLineEnds(std::string_view text, size_t begin, size_t end) {
+  const char* data = text.data();
   int64_t count = 0;
+  // In blocks whose counts fit 32 bits, so that the loop vectorises.
+  for (size_t block = begin; block < end; block += size_t{1} << 20) {
+    const size_t block_end = std::min(end, block + (size_t{1} << 20));
+    uint32_t in_block = 0;
+    for (size_t i = block; i < block_end; ++i) in_block += data[i] == '\n';
+    count += in_block;
+  }
+  if (std::memchr(data + begin, '\r', end - begin) == nullptr) return count;
   for (size_t i = begin; i < end; ++i) {
-    count += text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'));
+    count += text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n');
+  }
+  return count;
+}
+
+// CountLineEnds over text[begin, end) in pieces, each handed to
+// layout.release once counted.
+int64_t CountAndRelease(std::string_view text, const TableLayout& layout, size_t begin,
+                        size_t end) {
+  int64_t count = 0;
+  for (size_t piece = begin; piece < end; piece += kReleaseBytes) {
+    const size_t piece_end = std::min(end, piece + kReleaseBytes);
+    count += CountLineEnds(text, piece, piece_end);
+    if (layout.release) layout.release(piece, piece_end);
   }
   return count;
 }
@@ -167,7 +214,17 @@ Status CheckColumnNames(const std::string& source, int64_t line, const LineCells
   return Status::Ok();
 }
 
-Status ReadTableRows(const std::string& text, const std::string& source, const TableLayout& layout,
+std::vector<bool> KeepMask(const std::vector<std::string>& names,
+                           const std::vector<std::string>& columns) {
+  if (columns.empty()) return {};
+  std::vector<bool> keep(names.size(), false);
+  for (size_t j = 0; j < names.size(); ++j) {
+    keep[j] = std::find(columns.begin(), columns.end(), names[j]) != columns.end();
+  }
+  return keep;
+}
+
+Status ReadTableRows(std::string_view text, const std::string& source, const TableLayout& layout,
                      std::vector<std::vector<double>>* columns) {
   const size_t n = layout.names.size();
   // The data lines are cut into slices at line feeds and read in parallel.
@@ -181,41 +238,42 @@ Status ReadTableRows(const std::string& text, const std::string& source, const T
     cuts.push_back(newline == std::string::npos ? text.size() : std::max(cuts.back(), newline + 1));
   }
   cuts.push_back(text.size());
+  // Each slice's line ends, counted in parallel, give its first line and
+  // the rows the columns can need (every line; blank ones only at the end).
+  std::vector<int64_t> line_ends(static_cast<size_t>(threads));
+  ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
+    line_ends[static_cast<size_t>(t)] = CountAndRelease(text, layout, cuts[t], cuts[t + 1]);
+  });
   std::vector<int64_t> first_lines = {layout.first_line};
-  for (int t = 1; t < threads; ++t) {
-    first_lines.push_back(first_lines.back() + CountLineEnds(text, cuts[t - 1], cuts[t]));
+  for (int t = 1; t <= threads; ++t) first_lines.push_back(first_lines.back() + line_ends[t - 1]);
+  const size_t capacity = static_cast<size_t>(first_lines.back() - layout.first_line) + 1;
+  std::vector<std::vector<double>> kept;
+  std::vector<double*> targets(n, nullptr);
+  for (size_t j = 0; j < n; ++j) {
+    if (!layout.keep.empty() && !layout.keep[j]) continue;
+    kept.push_back(ZeroColumn(capacity));
+    targets[j] = kept.back().data();
   }
-  // A row is at least "0,0,...\n": two bytes a column. Reserving more than
-  // 4 M rows a column up front only risks the allocation on huge files; the
-  // columns grow past it as needed.
-  const size_t expected_rows = std::min<size_t>(bytes / threads / (2 * n) + 1, size_t{1} << 22);
   std::vector<Slice> slices(static_cast<size_t>(threads));
   ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
     slices[static_cast<size_t>(t)] =
-        ReadSlice(text, source, cuts[t], cuts[t + 1], first_lines[t], layout,
-                  std::min(expected_rows, (cuts[t + 1] - cuts[t]) / (2 * n) + 1));
+        ReadSlice(text, source, cuts[t], cuts[t + 1], first_lines[t], layout, targets);
   });
   int64_t pending_blank = -1;
-  size_t rows = 0;
+  int64_t rows = 0;
   for (const Slice& slice : slices) {
     if (pending_blank >= 0 && slice.has_content) return BlankLineError(source, pending_blank);
     if (!slice.status.ok()) return slice.status;
     if (slice.has_content || pending_blank < 0) pending_blank = slice.trailing_blank;
-    rows += slice.columns[0].size();
+    rows += slice.rows;
   }
   if (rows == 0) {
     return LocatedError(source, layout.first_line, 1, "no data rows after " + layout.before_data);
   }
-  columns->clear();
-  for (size_t j = 0; j < n; ++j) {
-    std::vector<double> column = std::move(slices[0].columns[j]);
-    column.reserve(rows);
-    for (size_t t = 1; t < slices.size(); ++t) {
-      column.insert(column.end(), slices[t].columns[j].begin(), slices[t].columns[j].end());
-      std::vector<double>().swap(slices[t].columns[j]);  // free as it goes: memory is the columns
-    }
-    columns->push_back(std::move(column));
-  }
+  // Rows fill the columns from the top: only blank lines at the end of the
+  // file are left over.
+  for (std::vector<double>& column : kept) column.resize(static_cast<size_t>(rows));
+  *columns = std::move(kept);
   return Status::Ok();
 }
 

@@ -2,8 +2,10 @@
 #define TIREFIT_SRC_IO_CSV_SCANNER_H_
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,7 +51,7 @@ struct Field {
 class CsvScanner {
  public:
   /// Scans text[begin, end), whose first line is line `line` of the file.
-  CsvScanner(const std::string& text, const std::string& source, size_t begin, size_t end,
+  CsvScanner(std::string_view text, const std::string& source, size_t begin, size_t end,
              int64_t line, char delimiter = ',')
       : text_(text), source_(source), end_(end), pos_(begin), line_begin_(begin), line_(line),
         delimiter_(delimiter) {}
@@ -117,6 +119,30 @@ class CsvScanner {
     return true;
   }
 
+  /// TryNumberCell for a cell whose value is not kept: the same checks (a
+  /// plain number that fits a double, ending the cell), without converting
+  /// it unless it could overflow (an exponent, or more digits than a
+  /// double's range has).
+  bool TrySkipNumberCell(bool* last) {
+    const size_t p = SkipPad(pos_);
+    const char* begin = text_.data() + p;
+    const char* end = text_.data() + end_;
+    const char* stop = DecimalEnd(begin, end);
+    if (stop == nullptr) {  // an exponent, no digits, or a long number
+      stop = PlainNumberEnd(begin, end);
+      if (stop == begin) return false;
+      double ignored = 0.0;
+      if (MayOverflow(begin, stop) && ConvertPlainNumber(begin, stop, &ignored) != NumberError::kNone) {
+        return false;
+      }
+    }
+    const size_t q = static_cast<size_t>(stop - text_.data());
+    if (!EndsCell(q)) return false;
+    pos_ = q;
+    EndField(last);
+    return true;
+  }
+
   /// Moves to the start of the next line.
   void NextLine() {
     while (pos_ < end_ && !IsLineEnd(text_[pos_])) ++pos_;
@@ -132,6 +158,33 @@ class CsvScanner {
 
  private:
   int64_t Column(size_t pos) const { return static_cast<int64_t>(pos - line_begin_) + 1; }
+  // The end of the common plain number at `begin`, [+-]digits[.digits]
+  // with at least one digit, shorter than 300 bytes and not followed by an
+  // exponent (so that it fits a double); null for anything else.
+  static const char* DecimalEnd(const char* begin, const char* end) {
+    auto is_digit = [](char c) { return static_cast<unsigned char>(c - '0') < 10; };
+    const char* p = begin;
+    if (p != end && (*p == '-' || *p == '+')) ++p;
+    const char* integer = p;
+    while (p != end && is_digit(*p)) ++p;
+    std::ptrdiff_t digits = p - integer;
+    if (p != end && *p == '.') {
+      const char* fraction = ++p;
+      while (p != end && is_digit(*p)) ++p;
+      digits += p - fraction;
+    }
+    if (digits == 0 || p - begin >= 300 || (p != end && (*p == 'e' || *p == 'E'))) return nullptr;
+    return p;
+  }
+  // Whether the plain number [begin, end) might lie beyond the largest
+  // double (about 1.8e308): it has an exponent or 300 characters or more.
+  static bool MayOverflow(const char* begin, const char* end) {
+    if (end - begin >= 300) return true;
+    for (const char* p = begin; p != end; ++p) {
+      if (*p == 'e' || *p == 'E') return true;
+    }
+    return false;
+  }
   bool BlankRuns() const { return delimiter_ == kBlankRuns; }
   bool IsSeparator(char c) const { return BlankRuns() ? IsBlank(c) : c == delimiter_; }
   // Blanks dropped around a cell: spaces, and tabs unless they delimit.
@@ -192,7 +245,7 @@ class CsvScanner {
     if (!*last && !BlankRuns()) ++pos_;
   }
 
-  const std::string& text_;
+  std::string_view text_;
   const std::string& source_;
   size_t end_;
   size_t pos_;
@@ -222,14 +275,27 @@ struct TableLayout {
   /// What comes before the data, for the message of a table without rows:
   /// "the header", "the units line".
   std::string before_data = "the header";
+  /// Per name, whether its values are kept (empty: every column). The
+  /// cells of a column not kept are checked as strictly, not stored.
+  std::vector<bool> keep;
+  /// Called with byte ranges [begin, end) of the text that were read and
+  /// will not be read again (the reader may let their pages go); may be
+  /// empty.
+  std::function<void(size_t, size_t)> release;
 };
 
+/// The `keep` mask of `names` for the names in `columns` (a name not among
+/// them is no error); empty when `columns` is.
+std::vector<bool> KeepMask(const std::vector<std::string>& names,
+                           const std::vector<std::string>& columns);
+
 /// Reads every data row of `text` from `layout.begin` to the end into one
-/// column per name, in parallel slices (the first error in file order
-/// wins, as one pass from the top would find it). Every row must hold one
-/// plain number per name; blank lines may only end the file; a '#' line
-/// after the first row is refused as a misplaced comment.
-Status ReadTableRows(const std::string& text, const std::string& source, const TableLayout& layout,
+/// column per kept name (in order), in parallel slices written straight
+/// into columns sized once from the line count (the first error in file
+/// order wins, as one pass from the top would find it). Every row must hold
+/// one plain number per name, kept or not; blank lines may only end the
+/// file; a '#' line after the first row is refused as a misplaced comment.
+Status ReadTableRows(std::string_view text, const std::string& source, const TableLayout& layout,
                      std::vector<std::vector<double>>* columns);
 
 }  // namespace tirefit

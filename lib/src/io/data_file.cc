@@ -1,6 +1,10 @@
 #include "tirefit/io/data_file.h"
 
-#include "tirefit/io/file_io.h"
+#include <functional>
+#include <string_view>
+
+#include "io/file_text.h"
+#include "io/table_readers.h"
 #include "tirefit/io/ttc_file.h"
 #include "tirefit/io/units.h"
 #include "util/split.h"
@@ -13,7 +17,7 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-bool IsTtc(const std::string& text, const std::string& source, DataFormat format) {
+bool IsTtc(std::string_view text, const std::string& source, DataFormat format) {
   if (format != DataFormat::kAuto) return format == DataFormat::kTtc;
   return EndsWith(source, ".dat") || EndsWith(source, ".DAT") || LooksLikeTtc(text);
 }
@@ -44,6 +48,35 @@ Status ApplyUnits(const std::string& spec, Dataset* dataset) {
   return Status::Ok();
 }
 
+// The columns to keep: options.columns and those --units names (so that
+// --units on a column is checked against the file); empty: all.
+std::vector<std::string> KeptColumns(const DataFileOptions& options) {
+  if (options.columns.empty()) return {};
+  std::vector<std::string> columns = options.columns;
+  for (const std::string& item : SplitList(options.units)) columns.push_back(item.substr(0, item.rfind(':')));
+  return columns;
+}
+
+// ParseDataFile over `text`, `release` as TableReading's.
+Status ParseDataText(std::string_view text, const std::string& source,
+                     const DataFileOptions& options,
+                     const std::function<void(size_t, size_t)>& release, Dataset* dataset) {
+  std::string error;
+  if (!options.IsValid(&error)) return Status::InvalidInput(error);
+  TableReading reading;
+  reading.columns = KeptColumns(options);
+  reading.release = release;
+  Dataset result;
+  Status status = IsTtc(text, source, options.format)
+                      ? ParseTtcTable(text, source, reading, &result)
+                      : ParseCsvTable(text, source, options.csv, reading, &result);
+  if (status.ok()) status = ApplyUnits(options.units, &result);
+  if (!status.ok()) return status;
+  if (options.axes.has_value()) result.set_axes(*options.axes);
+  *dataset = std::move(result);
+  return Status::Ok();
+}
+
 }  // namespace
 
 const char* DataFormatToString(DataFormat format) {
@@ -69,24 +102,16 @@ bool DataFileOptions::IsValid(std::string* error) const { return csv.IsValid(err
 
 Status ParseDataFile(const std::string& text, const std::string& source,
                      const DataFileOptions& options, Dataset* dataset) {
-  std::string error;
-  if (!options.IsValid(&error)) return Status::InvalidInput(error);
-  Dataset result;
-  Status status = IsTtc(text, source, options.format) ? ParseTtc(text, source, &result)
-                                                       : ParseCsv(text, source, &result, options.csv);
-  if (status.ok()) status = ApplyUnits(options.units, &result);
-  if (!status.ok()) return status;
-  if (options.axes.has_value()) result.set_axes(*options.axes);
-  *dataset = std::move(result);
-  return Status::Ok();
+  return ParseDataText(text, source, options, {}, dataset);
 }
 
 Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset) {
   const bool standard_input = path == "-";
-  std::string text;
-  Status status = ReadFileToString(standard_input ? "/dev/stdin" : path, &text);
+  FileText file;
+  Status status = file.Open(standard_input ? "/dev/stdin" : path);
   if (!status.ok()) return status;
-  return ParseDataFile(text, standard_input ? kStandardInputName : path, options, dataset);
+  return ParseDataText(file.text(), standard_input ? kStandardInputName : path, options,
+                       [&file](size_t begin, size_t end) { file.Release(begin, end); }, dataset);
 }
 
 }  // namespace tirefit

@@ -3,14 +3,15 @@
 #include <algorithm>
 
 #include "io/csv_scanner.h"
-#include "tirefit/io/file_io.h"
+#include "io/file_text.h"
+#include "io/table_readers.h"
 #include "util/numbers.h"
 
 namespace tirefit {
 namespace {
 
 // The end of the line that starts at `begin`.
-size_t LineEnd(const std::string& text, size_t begin) {
+size_t LineEnd(std::string_view text, size_t begin) {
   size_t end = begin;
   while (end < text.size() && !IsLineEnd(text[end])) ++end;
   return end;
@@ -28,7 +29,7 @@ bool AllNumbers(const LineCells& cells) {
 // `cells`, split at tabs when `tabs` (empty cells after the last one, from
 // trailing tabs, dropped), else at runs of blanks; `*next` is where the
 // next line starts.
-Status ReadHeaderLine(const std::string& text, const std::string& source, size_t begin,
+Status ReadHeaderLine(std::string_view text, const std::string& source, size_t begin,
                       int64_t line, bool tabs, LineCells* cells, size_t* next) {
   CsvScanner scanner(text, source, begin, text.size(), line, tabs ? '\t' : kBlankRuns);
   Status status = ReadLineCells(&scanner, cells);
@@ -49,10 +50,10 @@ const std::map<std::string, std::string>& TtcVariableColumns() {
   return columns;
 }
 
-bool LooksLikeTtc(const std::string& text) {
+bool LooksLikeTtc(std::string_view text) {
   const size_t second = text.find('\n');
   if (second == std::string::npos) return false;
-  const std::string line = text.substr(second + 1, LineEnd(text, second + 1) - second - 1);
+  const std::string_view line = text.substr(second + 1, LineEnd(text, second + 1) - second - 1);
   std::string cell;
   bool et = false, fz = false;
   for (size_t i = 0; i <= line.size(); ++i) {
@@ -67,7 +68,8 @@ bool LooksLikeTtc(const std::string& text) {
   return et && fz;
 }
 
-Status ParseTtc(const std::string& text, const std::string& source, Dataset* dataset) {
+Status ParseTtcTable(std::string_view text, const std::string& source, const TableReading& reading,
+                     Dataset* dataset) {
   const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 BOM
   CsvScanner title(text, source, start, text.size(), 1);
   if (title.RestIsBlank()) return LocatedError(source, 1, 1, "file is empty");
@@ -109,13 +111,16 @@ Status ParseTtc(const std::string& text, const std::string& source, Dataset* dat
   layout.delimiter = kBlankRuns;
   layout.names = names.texts;
   layout.before_data = "the units line";
+  layout.keep = KeepMask(layout.names, reading.columns);
+  layout.release = reading.release;
   std::vector<std::vector<double>> columns;
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
   Dataset result(source, layout.first_line);
   for (size_t j = 0; j < names.texts.size(); ++j) {
-    result.AddColumn(names.texts[j], std::move(columns[j]));
-    result.SetUnit(static_cast<int>(j), units.texts[j],
+    if (!layout.keep.empty() && !layout.keep[j]) continue;
+    result.AddColumn(names.texts[j], std::move(columns[static_cast<size_t>(result.num_columns())]));
+    result.SetUnit(result.num_columns() - 1, units.texts[j],
                    source + ":3:" + std::to_string(units.columns[j]));
   }
   result.set_axes(Axes::kSae);
@@ -125,11 +130,17 @@ Status ParseTtc(const std::string& text, const std::string& source, Dataset* dat
   return Status::Ok();
 }
 
+Status ParseTtc(const std::string& text, const std::string& source, Dataset* dataset) {
+  return ParseTtcTable(text, source, {}, dataset);
+}
+
 Status ReadTtc(const std::string& path, Dataset* dataset) {
-  std::string text;
-  Status status = ReadFileToString(path, &text);
+  FileText file;
+  Status status = file.Open(path);
   if (!status.ok()) return status;
-  return ParseTtc(text, path, dataset);
+  TableReading reading;
+  reading.release = [&file](size_t begin, size_t end) { file.Release(begin, end); };
+  return ParseTtcTable(file.text(), path, reading, dataset);
 }
 
 }  // namespace tirefit

@@ -92,6 +92,13 @@ Status MakeTireData(const Dataset& dataset, const ModelInfo& model, const Column
 /// checking the variable names against `model`.
 Status ParseColumnMap(const std::string& spec, const ModelInfo& model, ColumnMap* columns);
 
+/// The dataset columns MakeTireData may read for `model` under `columns`:
+/// each variable's mapped column, or else both its default column and the
+/// TTC channel that stands for it (TtcVariableColumns), since the file's
+/// format is not known yet. For DataFileOptions::columns, so that a reader
+/// keeps only these.
+std::vector<std::string> ColumnsForModel(const ModelInfo& model, const ColumnMap& columns);
+
 /// At most `max_rows` rows of `data` spread evenly through it, for the quick
 /// fits that seed a full one (every row when it has no more, or when
 /// `max_rows` ≤ 0): one row from each window of s = ⌈n/max_rows⌉

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tirefit/io/axes.h"
 #include "tirefit/io/csv.h"
@@ -32,6 +33,12 @@ struct DataFileOptions {
   std::string units;
   /// The axes of the values; unset: the format's (CSV ISO-W, TTC SAE).
   std::optional<Axes> axes;
+  /// The columns to keep in the dataset (and those --units names); empty:
+  /// every column. The cells of the others are checked as strictly (a
+  /// malformed one is refused with its line and column) but not stored, so
+  /// memory holds only the columns used. A name the file lacks is no error
+  /// here: list every name a variable may have (ColumnsForModel).
+  std::vector<std::string> columns;
 
   bool IsValid(std::string* error) const;
 };

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "tirefit/io/dataset.h"
 #include "tirefit/status.h"
@@ -40,7 +41,7 @@ const std::map<std::string, std::string>& TtcVariableColumns();
 
 /// Whether `text` looks like a TTC file: its second line, split at blanks,
 /// names the channels ET and FZ.
-bool LooksLikeTtc(const std::string& text);
+bool LooksLikeTtc(std::string_view text);
 
 }  // namespace tirefit
 

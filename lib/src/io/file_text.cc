@@ -1,0 +1,47 @@
+#include "io/file_text.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "tirefit/io/file_io.h"
+
+namespace tirefit {
+
+FileText::~FileText() {
+  if (map_ != nullptr) munmap(map_, map_size_);
+}
+
+Status FileText::Open(const std::string& path) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat info;
+  const bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0;
+  void* map = regular ? mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0)
+                      : MAP_FAILED;
+  if (fd >= 0) close(fd);
+  if (map == MAP_FAILED) {  // not a regular file, or empty: read it whole
+    Status status = ReadFileToString(path, &read_);
+    text_ = read_;
+    return status;
+  }
+  map_ = map;
+  map_size_ = static_cast<size_t>(info.st_size);
+  madvise(map_, map_size_, MADV_SEQUENTIAL);
+  text_ = std::string_view(static_cast<const char*>(map_), map_size_);
+  return Status::Ok();
+}
+
+void FileText::Release(size_t begin, size_t end) const {
+  if (map_ == nullptr) return;
+  const size_t page = static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  const size_t first = (begin + page - 1) / page * page;
+  const size_t last = end >= map_size_ ? map_size_ : end / page * page;
+  if (last <= first) return;
+  madvise(static_cast<char*>(map_) + first, last - first, MADV_DONTNEED);
+}
+
+}  // namespace tirefit

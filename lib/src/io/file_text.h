@@ -1,0 +1,42 @@
+#ifndef TIREFIT_SRC_IO_FILE_TEXT_H_
+#define TIREFIT_SRC_IO_FILE_TEXT_H_
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "tirefit/status.h"
+
+namespace tirefit {
+
+/// The bytes of a file for one pass of reading: a regular file is mapped
+/// read-only (no copy, and pages already read can be let go), anything
+/// else (a pipe, /dev/stdin) is read whole into memory.
+class FileText {
+ public:
+  FileText() = default;
+  FileText(const FileText&) = delete;
+  FileText& operator=(const FileText&) = delete;
+  ~FileText();
+
+  /// Opens `path`: a missing file, a directory or a read error give
+  /// kIoError naming it, as ReadFileToString.
+  Status Open(const std::string& path);
+
+  std::string_view text() const { return text_; }
+
+  /// Lets the pages that lie wholly inside text()[begin, end) go from the
+  /// process's memory (a mapped file: they are read again from the page
+  /// cache if touched); nothing for text read into memory.
+  void Release(size_t begin, size_t end) const;
+
+ private:
+  void* map_ = nullptr;
+  size_t map_size_ = 0;
+  std::string read_;
+  std::string_view text_;
+};
+
+}  // namespace tirefit
+
+#endif  // TIREFIT_SRC_IO_FILE_TEXT_H_
