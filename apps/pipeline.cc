@@ -53,6 +53,19 @@ std::string WithUnit(double value, const std::string& unit) {
   return unit.empty() || unit == "1" ? text : text + (" " + unit);
 }
 
+// The columns LoadInputs reads of the data: the model's (ColumnsForModel),
+// --where's and --weights'.
+std::vector<std::string> ColumnsRead(const Run& run, const ModelInfo& info,
+                                     const ColumnMap& columns) {
+  std::vector<std::string> names = ColumnsForModel(info, columns);
+  std::vector<RowRange> ranges;
+  if (ParseRowRanges(run.flags.where, &ranges).ok()) {  // else FilterDataset says what is wrong
+    for (const RowRange& range : ranges) names.push_back(range.column);
+  }
+  if (!run.flags.weights.empty()) names.push_back(run.flags.weights);
+  return names;
+}
+
 }  // namespace
 
 Status LoadModel(const Run& run, const std::string& default_model, Inputs* inputs) {
@@ -85,7 +98,7 @@ Status LoadInputs(const Run& run, Inputs* inputs) {
   status = ParseColumnMap(run.flags.columns, info, &columns);
   if (!status.ok()) return status;
   std::shared_ptr<const Dataset> file;
-  status = ReadSharedData(run, &file);
+  status = ReadSharedData(run, ColumnsRead(run, info, columns), &file);
   if (!status.ok()) return status;
   Dataset filtered;  // --where keeps some rows of a copy: a batch shares the file
   if (!run.flags.where.empty()) {
@@ -136,13 +149,15 @@ std::string DataKey(const Settings& flags) {
                                                 flags.units + '\0' + flags.axes);
 }
 
-Status ReadSharedData(const Run& run, std::shared_ptr<const Dataset>* dataset) {
+Status ReadSharedData(const Run& run, const std::vector<std::string>& columns,
+                      std::shared_ptr<const Dataset>* dataset) {
   DataFileOptions options;
   Status status = MakeDataFileOptions(run, &options);
   if (!status.ok()) return status;
   if (run.datasets != nullptr) {
     return run.datasets->Get(DataKey(run.flags), DataPath(run.flags), options, dataset);
   }
+  options.columns = columns;
   auto read = std::make_shared<Dataset>();
   status = ReadDataFile(DataPath(run.flags), options, read.get());
   *dataset = std::move(read);

@@ -49,8 +49,10 @@ std::string DataPath(const Settings& flags);
 std::string DataKey(const Settings& flags);
 
 /// DataPath read as MakeDataFileOptions says: from run.datasets when the
-/// run has them (a batch), else from the file.
-Status ReadSharedData(const Run& run, std::shared_ptr<const Dataset>* dataset);
+/// run has them (a batch: every column), else from the file, keeping only
+/// `columns` (DataFileOptions::columns).
+Status ReadSharedData(const Run& run, const std::vector<std::string>& columns,
+                      std::shared_ptr<const Dataset>* dataset);
 
 /// Reads the data file `path` ("-": stdin) as those flags say.
 Status ReadData(const Run& run, const std::string& path, Dataset* dataset);

@@ -365,6 +365,18 @@ TEST(KeptColumnsTest, HoldTheSameValuesAndUnitsAsAFullRead) {
   EXPECT_EQ(d.RowLocation(1), "run.dat:5");
 }
 
+TEST(KeptColumnsTest, MessagesStillListEveryColumnOfTheFile) {
+  DataFileOptions options;
+  options.columns = {"SA", "FY"};
+  Dataset d;
+  ASSERT_TRUE(ParseDataFile("title\nSA FZ FY\ndeg N N\n1 -1000 5\n", "run.dat", options, &d).ok());
+  EXPECT_EQ(d.column_names(), (std::vector<std::string>{"SA", "FY"}));
+  EXPECT_EQ(d.file_column_names(), (std::vector<std::string>{"SA", "FZ", "FY"}));
+  TireData data;
+  const Status status = MakeTireData(d, FindModel("magic-trick")->info(), {{"x", "SR"}}, &data);
+  EXPECT_THAT(status.message(), HasSubstr("no column 'SR' for variable 'x' (columns: SA, FZ, FY;"));
+}
+
 TEST(KeptColumnsTest, ColumnsNamedByUnitsAreKeptAndChecked) {
   DataFileOptions options;
   options.columns = {"slip"};

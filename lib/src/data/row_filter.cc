@@ -5,12 +5,6 @@
 namespace tirefit {
 namespace {
 
-std::string ColumnList(const Dataset& dataset) {
-  std::string list;
-  for (const std::string& name : dataset.column_names()) list += (list.empty() ? "" : ", ") + name;
-  return list;
-}
-
 // Parses one bound; an empty text leaves `value` (the open end) as it is.
 Status ParseBound(const std::string& text, const std::string& what, double* value) {
   if (text.empty()) return Status::Ok();
@@ -58,7 +52,7 @@ Status FilterRows(const std::vector<RowRange>& ranges, Dataset* dataset,
     columns.push_back(dataset->FindColumn(range.column));
     if (columns.back() < 0) {
       return Status::InvalidInput("--where: " + dataset->source() + " has no column '" +
-                                  range.column + "' (columns: " + ColumnList(*dataset) + ")");
+                                  range.column + "' (columns: " + dataset->ColumnList() + ")");
     }
   }
   RowFilterSummary result;

@@ -29,10 +29,8 @@ bool StringToBinWeighting(const std::string& text, BinWeighting* weighting) {
 Status ReadWeightColumn(const Dataset& dataset, const std::string& column, TireData* data) {
   const int index = dataset.FindColumn(column);
   if (index < 0) {
-    std::string names;
-    for (const std::string& name : dataset.column_names()) names += (names.empty() ? "" : ", ") + name;
     return Status::InvalidInput("--weights: " + dataset.source() + " has no column '" + column +
-                                "' (columns: " + names + ")");
+                                "' (columns: " + dataset.ColumnList() + ")");
   }
   const std::vector<double>& values = dataset.column(index);
   if (static_cast<int64_t>(values.size()) != data->num_rows()) {

@@ -11,14 +11,6 @@
 namespace tirefit {
 namespace {
 
-std::string AvailableColumns(const Dataset& dataset) {
-  std::string list;
-  for (const std::string& name : dataset.column_names()) {
-    list += (list.empty() ? "" : ", ") + name;
-  }
-  return list;
-}
-
 std::string VariableList(const ModelInfo& model) {
   std::string list;
   for (const VariableInfo& variable : model.inputs) list += variable.name + ", ";
@@ -46,7 +38,7 @@ Status FindColumnOf(const Dataset& dataset, const VariableInfo& variable, const 
   *index = dataset.FindColumn(name);
   if (*index >= 0 || (mapped == columns.end() && !required)) return Status::Ok();
   return Status::InvalidInput(dataset.source() + ": no column '" + name + "' for variable '" +
-                              variable.name + "' (columns: " + AvailableColumns(dataset) +
+                              variable.name + "' (columns: " + dataset.ColumnList() +
                               "; map one with --columns=" + variable.name + ":COLUMN)");
 }
 
@@ -204,7 +196,7 @@ Status MakeTireData(const Dataset& dataset, const ModelInfo& model, const Column
   result.source = dataset.source();
   result.first_line = dataset.first_line();
   result.lines = dataset.lines();
-  result.dataset_columns = dataset.column_names();
+  result.dataset_columns = dataset.file_column_names();
   result.reading.format = dataset.format();
   result.reading.axes = dataset.axes();
   const size_t n = static_cast<size_t>(dataset.num_rows());

@@ -87,6 +87,7 @@ Status ParseCsvTable(std::string_view text, const std::string& source, const Csv
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
   *dataset = Dataset(source, layout.first_line);
+  if (!layout.keep.empty()) dataset->set_file_column_names(layout.names);
   size_t k = 0;
   for (size_t j = 0; j < layout.names.size(); ++j) {
     if (layout.keep.empty() || layout.keep[j]) dataset->AddColumn(layout.names[j], std::move(columns[k++]));

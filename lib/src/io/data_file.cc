@@ -33,10 +33,8 @@ Status ApplyUnits(const std::string& spec, Dataset* dataset) {
     const std::string unit = item.substr(colon + 1);
     const int index = dataset->FindColumn(column);
     if (index < 0) {
-      std::string names;
-      for (const std::string& name : dataset->column_names()) names += (names.empty() ? "" : ", ") + name;
       return Status::InvalidInput("--units: no column '" + column + "' in " + dataset->source() +
-                                  " (columns: " + names + ")");
+                                  " (columns: " + dataset->ColumnList() + ")");
     }
     Unit found;
     if (!FindUnit(unit, &found)) {

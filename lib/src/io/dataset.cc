@@ -30,6 +30,12 @@ int Dataset::FindColumn(const std::string& name) const {
   return -1;
 }
 
+std::string Dataset::ColumnList() const {
+  std::string list;
+  for (const std::string& name : file_column_names()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 std::string Dataset::RowLocation(int64_t row) const {
   return source_ + ":" + std::to_string(line(row));
 }

@@ -117,6 +117,7 @@ Status ParseTtcTable(std::string_view text, const std::string& source, const Tab
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
   Dataset result(source, layout.first_line);
+  if (!layout.keep.empty()) result.set_file_column_names(layout.names);
   for (size_t j = 0; j < names.texts.size(); ++j) {
     if (!layout.keep.empty() && !layout.keep[j]) continue;
     result.AddColumn(names.texts[j], std::move(columns[static_cast<size_t>(result.num_columns())]));

@@ -34,6 +34,16 @@ class Dataset {
   /// Index of the named column, or -1.
   int FindColumn(const std::string& name) const;
 
+  /// Every column of the file in its order, kept or not (a reader told to
+  /// keep some, DataFileOptions::columns, checks the others but stores no
+  /// values); column_names() when all were kept.
+  const std::vector<std::string>& file_column_names() const {
+    return file_names_.empty() ? names_ : file_names_;
+  }
+  void set_file_column_names(std::vector<std::string> names) { file_names_ = std::move(names); }
+  /// file_column_names() as "a, b, c", for messages that list the columns.
+  std::string ColumnList() const;
+
   /// Where the data came from (a path, or a description for synthetic data).
   const std::string& source() const { return source_; }
   /// The line of `source` that row 0 came from.
@@ -79,6 +89,7 @@ class Dataset {
   int64_t first_line_ = 2;
   std::vector<int64_t> lines_;
   std::vector<std::string> names_;
+  std::vector<std::string> file_names_;
   std::vector<std::vector<double>> columns_;
   std::vector<std::string> units_;
   std::vector<std::string> unit_origins_;
