@@ -371,6 +371,32 @@ TEST(ObjectiveValues, ResidualsSquaredSumToChiSquareBitForBit) {
   EXPECT_EQ(r[2 * 5 + 1], both->scales()[1] * (data.channels[1][5] - outputs[1]));
 }
 
+TEST(ObjectiveValues, ResidualsOfARowRangeAreThatSliceOfAllResiduals) {
+  // Rows [begin, end) into a caller's buffer (ComputeResidualStats goes
+  // through the rows a block at a time): bit for bit the same slice of
+  // Residuals(), weighted or not, for one channel (the kernel) and for two
+  // (the formula, channels of a row together). Row weights 1 + r % 3 so
+  // that weighting changes every residual.
+  TireData beckman = testing::BeckmanData();
+  for (int64_t r = 0; r < beckman.num_rows(); ++r) beckman.weights.push_back(1.0 + r % 3);
+  const std::unique_ptr<Objective> magic = MakeObjective(MagicTrickModel(), beckman);
+  ASSERT_NE(magic, nullptr);
+  const std::vector<double> params = {9.625, 31.0, 2.375};
+  for (bool weighted : {true, false}) {
+    const std::vector<double> all = magic->Residuals(params, weighted);
+    std::vector<double> slice(100, std::nan(""));
+    magic->Residuals(params, 17, 117, weighted, slice.data());
+    EXPECT_EQ(slice, std::vector<double>(all.begin() + 17, all.begin() + 117));
+  }
+  const TireData data = TwoChannelData(kBothChannels);
+  const std::unique_ptr<Objective> both = MakeObjective(TwoChannelModel(), data);
+  ASSERT_NE(both, nullptr);
+  const std::vector<double> p = {9.0, 28.0, 2.2, 8.5, 19.0, 2.1, 0.4, 2.0};
+  const std::vector<double> all = both->Residuals(p);
+  std::vector<double> slice(2 * 3);
+  both->Residuals(p, 4, 7, true, slice.data());
+  EXPECT_EQ(slice, std::vector<double>(all.begin() + 2 * 4, all.begin() + 2 * 7));
+}
 TEST(ObjectiveValues, FreeValuesRoundTrip) {
   const TireData pac89_data = testing::BeckmanData("pac89-fx");
   ObjectiveOptions options;

@@ -22,8 +22,8 @@
 namespace tirefit {
 namespace {
 
-// The data as columns: |x|, ln|x| (0 where x = 0), a mask that is 0 where
-// x = 0, the factor w of B and the measurement y. A row's factor c (the
+// A block of rows as columns: |x|, ln|x| (0 where x = 0), a mask that is 0
+// where x = 0, the factor w of B and the measurement y. A row's factor c (the
 // channel scale times √ of the row's weight) is folded into w and y: the
 // residual c·(y − B·w/(1 + |A·x|^P)) and its Jacobian are those of the
 // columns c·y and c·w, so the kernel's loops serve weighted rows unchanged.
@@ -43,38 +43,61 @@ bool Serves(const Objective& objective) {
          objective.inputs().num_rows() <= std::numeric_limits<int>::max();
 }
 
-// `with_logs`: also ln|x| and the mask, which only the grid needs.
-// The columns of rows [begin, end) (index 0 is row `begin`), each row's w
-// and y multiplied by scale·sqrt_weights[r] (by scale alone when
-// `sqrt_weights` is null; the defaults give the unweighted, unscaled
-// residuals).
-std::shared_ptr<const Columns> MakeColumns(const Objective& objective, int64_t begin, int64_t end,
-                                           bool load_scaled, bool with_logs,
-                                           const std::vector<double>* sqrt_weights = nullptr,
-                                           double scale = 1.0) {
-  auto columns = std::make_shared<Columns>();
-  const PreparedInputs& inputs = objective.inputs();
-  const size_t n = static_cast<size_t>(end - begin);
-  columns->abs_x.resize(n);
-  columns->w.resize(n);
-  const std::vector<double>& y = objective.data().channels[static_cast<size_t>(objective.channels()[0])];
-  columns->y.assign(y.begin() + begin, y.begin() + end);
-  for (size_t r = 0; r < n; ++r) {
-    const double* in = inputs.row(begin + static_cast<int64_t>(r));
-    columns->abs_x[r] = std::abs(in[MagicTrick::kSlip]);
-    columns->w[r] = load_scaled ? in[MagicTrick::kSlip] * in[MagicTrick::kLoad] : in[MagicTrick::kSlip];
-    const double factor =
-        sqrt_weights == nullptr ? scale : scale * (*sqrt_weights)[static_cast<size_t>(begin) + r];
-    if (factor == 1.0) continue;
-    columns->w[r] *= factor;
-    columns->y[r] *= factor;
+// Where the rows come from: the objective's prepared inputs and its one
+// channel, each row's w and y multiplied by scale·sqrt_weights[r] (by scale
+// alone when `sqrt_weights` is null; the defaults give the unweighted,
+// unscaled residuals). The columns are built a block or chunk at a time
+// into buffers their caller reuses, never for all rows at once: fresh
+// memory costs a page fault per 4 KiB on first touch, which on some VMs
+// costs more than the arithmetic, and a block's columns stay in cache.
+struct ColumnSource {
+  const Objective* objective = nullptr;
+  bool load_scaled = true;
+  const std::vector<double>* sqrt_weights = nullptr;
+  double scale = 1.0;
+
+  // The columns of rows [begin, end) into `columns` (index 0 is row
+  // `begin`); `with_logs`: also ln|x| and the mask, which only the grid
+  // needs.
+  void Fill(int64_t begin, int64_t end, bool with_logs, Columns* columns) const {
+    const PreparedInputs& inputs = objective->inputs();
+    const size_t n = static_cast<size_t>(end - begin);
+    columns->abs_x.resize(n);
+    columns->w.resize(n);
+    const std::vector<double>& y =
+        objective->data().channels[static_cast<size_t>(objective->channels()[0])];
+    columns->y.assign(y.begin() + begin, y.begin() + end);
+    const double* rows = inputs.row(begin);
+    const size_t stride = static_cast<size_t>(inputs.stride);
+    double* abs_x = columns->abs_x.data();
+    double* w = columns->w.data();
+    for (size_t r = 0; r < n; ++r) {
+      const double x = rows[r * stride + MagicTrick::kSlip];
+      abs_x[r] = std::abs(x);
+      w[r] = load_scaled ? x * rows[r * stride + MagicTrick::kLoad] : x;
+    }
+    if (sqrt_weights != nullptr || scale != 1.0) {  // c·w and c·y (c = 1 changes no bit)
+      double* scaled_y = columns->y.data();
+      for (size_t r = 0; r < n; ++r) {
+        const double factor =
+            sqrt_weights == nullptr ? scale : scale * (*sqrt_weights)[static_cast<size_t>(begin) + r];
+        w[r] *= factor;
+        scaled_y[r] *= factor;
+      }
+    }
+    if (!with_logs) return;
+    columns->log_abs_x.resize(n);
+    columns->nonzero.resize(n);
+    LogAbsColumn(columns->abs_x.data(), static_cast<int>(n), columns->log_abs_x.data(),
+                 columns->nonzero.data());
   }
-  if (!with_logs) return columns;
-  columns->log_abs_x.resize(n);
-  columns->nonzero.resize(n);
-  LogAbsColumn(columns->abs_x.data(), static_cast<int>(n), columns->log_abs_x.data(),
-               columns->nonzero.data());
-  return columns;
+};
+
+// The calling thread's columns for one block, reused from call to call
+// (Ceres evaluates blocks on its own threads).
+Columns* ThreadColumns() {
+  thread_local Columns columns;
+  return &columns;
 }
 
 // |A|^P, with 0^P = 0 as AbsPow has it.
@@ -97,10 +120,10 @@ struct BlockParameters {
 // Rows [begin, begin + n) as n residuals with their analytic Jacobian.
 class BlockCost final : public ceres::CostFunction {
  public:
-  BlockCost(std::shared_ptr<const Columns> columns, BlockParameters parameters, int64_t begin,
-            int n)
-      : columns_(std::move(columns)), parameters_(std::move(parameters)),
-        begin_(static_cast<size_t>(begin)) {
+  BlockCost(const ColumnSource& source, std::shared_ptr<const std::vector<double>> sqrt_weights,
+            BlockParameters parameters, int64_t begin, int n)
+      : source_(source), sqrt_weights_(std::move(sqrt_weights)),
+        parameters_(std::move(parameters)), begin_(begin) {
     set_num_residuals(n);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(parameters_.free.size()));
   }
@@ -115,9 +138,10 @@ class BlockCost final : public ceres::CostFunction {
     const bool all_free = parameters_.free.size() == 3;
     std::vector<double> full;
     if (jacobian != nullptr && !all_free) full.resize(static_cast<size_t>(n) * 3);
-    MagicTrickResiduals(columns_->abs_x.data() + begin_, columns_->w.data() + begin_,
-                        columns_->y.data() + begin_, n, p[MagicTrick::kA], p[MagicTrick::kB],
-                        p[MagicTrick::kP], residuals,
+    Columns* columns = ThreadColumns();
+    source_.Fill(begin_, begin_ + n, false, columns);
+    MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y.data(), n,
+                        p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP], residuals,
                         jacobian == nullptr ? nullptr : all_free ? jacobian : full.data());
     if (jacobian == nullptr || all_free) return true;
     const size_t k = parameters_.free.size();
@@ -130,19 +154,21 @@ class BlockCost final : public ceres::CostFunction {
   }
 
  private:
-  std::shared_ptr<const Columns> columns_;
+  ColumnSource source_;
+  std::shared_ptr<const std::vector<double>> sqrt_weights_;  // what source_ points at
   BlockParameters parameters_;
-  size_t begin_;
+  int64_t begin_;
 };
 
 // Rows [begin, begin + n) compressed to k + 1 residuals (see
 // compressed_block_cost.h), from normal equations summed without forming J.
 class NormalEquationsBlockCost final : public ceres::CostFunction {
  public:
-  NormalEquationsBlockCost(std::shared_ptr<const Columns> columns, BlockParameters parameters,
-                           int64_t begin, int n)
-      : columns_(std::move(columns)), parameters_(std::move(parameters)),
-        begin_(static_cast<size_t>(begin)), n_(n) {
+  NormalEquationsBlockCost(const ColumnSource& source,
+                           std::shared_ptr<const std::vector<double>> sqrt_weights,
+                           BlockParameters parameters, int64_t begin, int n)
+      : source_(source), sqrt_weights_(std::move(sqrt_weights)),
+        parameters_(std::move(parameters)), begin_(begin), n_(n) {
     set_num_residuals(static_cast<int>(parameters_.free.size()) + 1);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(parameters_.free.size()));
   }
@@ -150,9 +176,11 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const std::array<double, 3> p = parameters_.With(parameters[0]);
-    const NormalEquations sums = MagicTrickNormalEquations(
-        columns_->abs_x.data() + begin_, columns_->w.data() + begin_, columns_->y.data() + begin_,
-        n_, p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
+    Columns* columns = ThreadColumns();
+    source_.Fill(begin_, begin_ + n_, false, columns);
+    const NormalEquations sums =
+        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y.data(), n_,
+                                  p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
     Eigen::Matrix3d jtj;
     jtj << sums.jtj[0], sums.jtj[1], sums.jtj[2], sums.jtj[1], sums.jtj[3], sums.jtj[4],
         sums.jtj[2], sums.jtj[4], sums.jtj[5];
@@ -172,9 +200,10 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   }
 
  private:
-  std::shared_ptr<const Columns> columns_;
+  ColumnSource source_;
+  std::shared_ptr<const std::vector<double>> sqrt_weights_;  // what source_ points at
   BlockParameters parameters_;
-  size_t begin_;
+  int64_t begin_;
   int n_;
 };
 
@@ -205,36 +234,37 @@ struct PairTable {
   std::vector<double> minimum;  // χ²(B*) per pair
 };
 
-// Runs `visit(pair, a_pow, abs_x_pow, chunk_begin, n)` for every chunk of rows
-// in [begin, end) and every (A, P) pair, with |x|^P computed once per chunk
-// and P.
+// Runs `visit(pair, a_pow, abs_x_pow, chunk, n)` for every chunk of rows in
+// [begin, end) (its columns in `chunk`, built here) and every (A, P) pair,
+// with |x|^P computed once per chunk and P.
 template <typename Visit>
-void ForEachPairAndChunk(const Columns& columns, const GridValues& grid, int64_t begin,
+void ForEachPairAndChunk(const ColumnSource& source, const GridValues& grid, int64_t begin,
                          int64_t end, GridProgress* progress, const Visit& visit) {
   const std::vector<double>& a_values = grid.values[MagicTrick::kA];
   const std::vector<double>& p_values = grid.values[MagicTrick::kP];
   std::vector<double> abs_x_pow(kGridChunk);
-  for (int64_t chunk = begin; chunk < end; chunk += kGridChunk) {
-    const int n = static_cast<int>(std::min(kGridChunk, end - chunk));
-    const size_t at = static_cast<size_t>(chunk);
+  Columns chunk;
+  for (int64_t first = begin; first < end; first += kGridChunk) {
+    const int n = static_cast<int>(std::min(kGridChunk, end - first));
+    source.Fill(first, first + n, true, &chunk);
     for (size_t ip = 0; ip < p_values.size(); ++ip) {
-      AbsPowColumn(columns.log_abs_x.data() + at, columns.nonzero.data() + at, n, p_values[ip],
+      AbsPowColumn(chunk.log_abs_x.data(), chunk.nonzero.data(), n, p_values[ip],
                    abs_x_pow.data());
       for (size_t ia = 0; ia < a_values.size(); ++ia) {
         visit(ia * p_values.size() + ip, AbsPowOf(a_values[ia], p_values[ip]), abs_x_pow.data(),
-              at, n);
+              chunk, n);
       }
     }
-    if (progress != nullptr) progress->Update(chunk + n - begin, end - begin, "of the rows' sums");
+    if (progress != nullptr) progress->Update(first + n - begin, end - begin, "of the rows' sums");
   }
 }
 
 // The pair table over all rows, the rows split over the threads; partial
 // sums are added in thread order.
-PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_threads,
+PairTable ProjectPairs(const ColumnSource& source, const GridValues& grid, int num_threads,
                        GridProgress* progress) {
   const size_t pairs = grid.values[MagicTrick::kA].size() * grid.values[MagicTrick::kP].size();
-  const int64_t n_rows = static_cast<int64_t>(columns.y.size());
+  const int64_t n_rows = source.objective->num_rows();
   // Threads need a few dozen rows and enough work each to be worth starting.
   const int threads = std::min(ThreadsFor(num_threads, n_rows * static_cast<int64_t>(pairs), 1 << 17),
                                ThreadsFor(num_threads, n_rows, 64));
@@ -249,11 +279,12 @@ PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_t
   ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
     std::vector<double>& sums = partial[static_cast<size_t>(t)];
     sums.assign(2 * pairs, 0.0);
-    ForEachPairAndChunk(columns, grid, begin, end, t == 0 ? progress : nullptr,
-                        [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
+    ForEachPairAndChunk(source, grid, begin, end, t == 0 ? progress : nullptr,
+                        [&](size_t pair, double a_pow, const double* abs_x_pow,
+                            const Columns& chunk, int n) {
                           double syg = 0.0, sgg = 0.0;
-                          ProjectionSums(abs_x_pow, columns.w.data() + at, columns.y.data() + at,
-                                         n, a_pow, &syg, &sgg);
+                          ProjectionSums(abs_x_pow, chunk.w.data(), chunk.y.data(), n, a_pow, &syg,
+                                         &sgg);
                           sums[2 * pair] += syg;
                           sums[2 * pair + 1] += sgg;
                         });
@@ -266,10 +297,11 @@ PairTable ProjectPairs(const Columns& columns, const GridValues& grid, int num_t
   ParallelFor(threads, n_rows, [&](int t, int64_t begin, int64_t end) {
     std::vector<double>& sums = partial[static_cast<size_t>(t)];
     sums.assign(pairs, 0.0);
-    ForEachPairAndChunk(columns, grid, begin, end, t == 0 ? progress : nullptr,
-                        [&](size_t pair, double a_pow, const double* abs_x_pow, size_t at, int n) {
-                          sums[pair] += ProjectedResidualSum(abs_x_pow, columns.w.data() + at,
-                                                             columns.y.data() + at, n, a_pow,
+    ForEachPairAndChunk(source, grid, begin, end, t == 0 ? progress : nullptr,
+                        [&](size_t pair, double a_pow, const double* abs_x_pow,
+                            const Columns& chunk, int n) {
+                          sums[pair] += ProjectedResidualSum(abs_x_pow, chunk.w.data(),
+                                                             chunk.y.data(), n, a_pow,
                                                              table.entries[2 * pair]);
                         });
   });
@@ -334,9 +366,8 @@ bool MagicTrickKernel::AddResidualBlocks(const Objective& objective,
                                          const BlockWeights& weights, double* free_values,
                                          ceres::Problem* problem) const {
   if (!Serves(objective)) return false;
-  const std::shared_ptr<const Columns> columns =
-      MakeColumns(objective, 0, objective.num_rows(), load_scaled_, false,
-                  weights.sqrt_weights.get(), objective.scales()[0]);
+  const ColumnSource source{&objective, load_scaled_, weights.sqrt_weights.get(),
+                            objective.scales()[0]};
   BlockParameters parameters;
   for (size_t i = 0; i < 3; ++i) parameters.values[i] = params[i];
   parameters.free = objective.free_parameters();
@@ -348,8 +379,10 @@ bool MagicTrickKernel::AddResidualBlocks(const Objective& objective,
     // A block of k + 1 rows or fewer gains nothing from compression.
     ceres::CostFunction* cost = options.compress_blocks && n > k + 1
                                     ? static_cast<ceres::CostFunction*>(
-                                          new NormalEquationsBlockCost(columns, parameters, begin, n))
-                                    : new BlockCost(columns, parameters, begin, n);
+                                          new NormalEquationsBlockCost(
+                                              source, weights.sqrt_weights, parameters, begin, n))
+                                    : new BlockCost(source, weights.sqrt_weights, parameters,
+                                                    begin, n);
     problem->AddResidualBlock(cost, weights.loss, free_values);
   }
   return true;
@@ -362,11 +395,10 @@ bool MagicTrickKernel::SearchGrid(const Objective& objective, const GridSearchOp
   const int64_t pairs = static_cast<int64_t>(grid.values[MagicTrick::kA].size() *
                                              grid.values[MagicTrick::kP].size());
   if (pairs > kMaxGridPairs) return false;
-  const std::shared_ptr<const Columns> columns =
-      MakeColumns(objective, 0, objective.num_rows(), load_scaled_, true,
-                  objective.sqrt_row_weights(), objective.scales()[0]);
+  const ColumnSource source{&objective, load_scaled_, objective.sqrt_row_weights(),
+                            objective.scales()[0]};
   GridProgress progress(options.show_progress);
-  const PairTable table = ProjectPairs(*columns, grid, num_threads, &progress);
+  const PairTable table = ProjectPairs(source, grid, num_threads, &progress);
 
   // Cell-parallel scan; each thread's improvements are filtered against the
   // running best of the cells before its range, which keeps exactly the
@@ -400,7 +432,8 @@ bool MagicTrickKernel::SearchGrid(const Objective& objective, const GridSearchOp
 bool MagicTrickKernel::Residuals(const Objective& objective, const double* params, int64_t begin,
                                  int64_t end, double* residuals) const {
   if (objective.channels().size() != 1 || end - begin > std::numeric_limits<int>::max()) return false;
-  const std::shared_ptr<const Columns> columns = MakeColumns(objective, begin, end, load_scaled_, false);
+  Columns* columns = ThreadColumns();
+  ColumnSource{&objective, load_scaled_}.Fill(begin, end, false, columns);
   const int n = static_cast<int>(end - begin);
   MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y.data(), n,
                       params[MagicTrick::kA], params[MagicTrick::kB], params[MagicTrick::kP],

@@ -329,7 +329,9 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
   // of the last result until those weights settle.
   const bool reweighted = loss.robust() && loss.layout == RobustLayout::kReweighted;
   std::vector<double> reweighting;  // u_r of the last solve; empty: 1
-  LossSums loss_sums = objective.RobustCost(objective.Residuals(summary->parameters));
+  // Without a robust loss the cost is χ², which the statistics below give.
+  LossSums loss_sums;
+  if (loss.robust()) loss_sums = objective.RobustCost(objective.Residuals(summary->parameters));
   bool settled = !reweighted;
   while (reweighted) {
     settled = MaxChange(reweighting, loss_sums.derivatives) <= options.reweighting_tolerance;

@@ -316,16 +316,20 @@ double Objective::ChiSquare(const double* params) const {
 }
 
 std::vector<double> Objective::Residuals(const std::vector<double>& params, bool weighted) const {
-  const int64_t n = num_rows();
+  std::vector<double> residuals(static_cast<size_t>(num_residuals()));
+  Residuals(params, 0, num_rows(), weighted, residuals.data());
+  return residuals;
+}
+
+void Objective::Residuals(const std::vector<double>& params, int64_t begin, int64_t end,
+                          bool weighted, double* residuals) const {
   const size_t k = channels_.size();
-  std::vector<double> residuals(static_cast<size_t>(n) * k);
-  ParallelFor(ThreadsFor(0, n, 8192), n, [&](int, int64_t begin, int64_t end) {
-    for (int64_t first = begin; first < end; first += kResidualChunk) {
-      EvaluateResiduals(params.data(), first, std::min(first + kResidualChunk, end), weighted,
-                        residuals.data() + static_cast<size_t>(first) * k);
+  ParallelFor(ThreadsFor(0, end - begin, 8192), end - begin, [&](int, int64_t from, int64_t to) {
+    for (int64_t first = begin + from; first < begin + to; first += kResidualChunk) {
+      EvaluateResiduals(params.data(), first, std::min(first + kResidualChunk, begin + to),
+                        weighted, residuals + static_cast<size_t>(first - begin) * k);
     }
   });
-  return residuals;
 }
 
 LossSums Objective::RobustCost(const std::vector<double>& residuals) const {

@@ -132,6 +132,12 @@ class Objective {
   /// agree with the formula to about 1e-13 of a channel's peak, so exact
   /// synthetic data give round-off, not 0); else the templated formula.
   std::vector<double> Residuals(const std::vector<double>& params, bool weighted = true) const;
+  /// The residuals of rows [begin, end) only, as Residuals(params, weighted)
+  /// has them, into `residuals` ((end − begin)·channels().size() doubles),
+  /// computed over the threads: for callers that go through the rows a
+  /// block at a time in one buffer rather than allocate all the rows'.
+  void Residuals(const std::vector<double>& params, int64_t begin, int64_t end, bool weighted,
+                 double* residuals) const;
 
   /// The robust loss over `residuals` (Residuals(params), weighted).
   LossSums RobustCost(const std::vector<double>& residuals) const;
