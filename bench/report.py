@@ -29,6 +29,16 @@ def load_peers(directory):
         return [json.loads(line) for line in f if line.strip()]
 
 
+def load_process(directory):
+    """The whole-process runs bench/run.sh timed with time(1) (its own
+    lines, such as "Command exited with non-zero status 1", skipped)."""
+    path = os.path.join(directory, "process.jsonl")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.startswith("{")]
+
+
 def seconds(run):
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
     return run["real_time"] * scale
@@ -145,6 +155,17 @@ def main():
         row("ingest, against pandas.read_csv", "%.0f MB/s" % mb_s,
             "pandas %.0f MB/s" % pandas[0]["mb_per_s"], "%.1fx" % (mb_s / pandas[0]["mb_per_s"]),
             "(information)", True)
+    ttc = find(runs, "ReadTtcColumns/rig_1m")
+    row("ingest 1 M-row TTC (%.0f MB), %d of 21 channels kept" % (ttc["file_mb"], ttc["columns_kept"]),
+        "%.0f MB/s, %.0f k faults, %.0f MB" % (ttc["bytes_per_second"] / 1e6, ttc["minor_faults"] / 1e3,
+                                              ttc["peak_rss_mb_added"]), "-", "-",
+        "(information)", True)
+    process = load_process(directory)
+    if process:
+        best = min(process, key=lambda r: r["seconds"])
+        row("tirefit fit on the 1 M-row TTC file, whole process", "%.2f s, %.0f MB, %.0f k faults" % (
+            best["seconds"], best["max_rss_kb"] / 1e3, best["minor_faults"] / 1e3), "-", "-",
+            "load < 1 s", best["seconds"] < 1.0)
     ceiling = find(runs, "FastFloatOnly/beckman_1m")
     row("ingest: fast_float alone, one thread", "%.0f MB/s, %.1f ns/number" % (
         ceiling["bytes_per_second"] / 1e6, ceiling["ns_per_number"] * 1e9), "-", "-",

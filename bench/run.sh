@@ -26,6 +26,8 @@ tirefit="$build/apps/tirefit"
 cp "$root/datasets/beckman-ferrari-fx.csv" "$data/beckman-336.csv"
 # Beckman's 21 slips x 60 000 loads (0.125 N .. 7500 N) = 1.26 M rows.
 "$tirefit" synth --out="$data/beckman-1m.csv" --ranges=fz=0.125:7500:0.125 2>/dev/null
+# A 1 M-row TTC run file (21 channels, 172 MB, seeded) for the rig-data rows.
+/usr/bin/python3 "$root/bench/peers/make_ttc.py" --out="$data/rig-1m.dat"
 # The MF 5.2 Fy0 case: 100 000 rows from bench/peers/mf_fy0.py, so that
 # scipy and tirefit read the same file.
 mf52_tir="$root/tests/data/tir/MagicFormula52_Paramerters.tir"
@@ -47,6 +49,17 @@ run_benchmark mf_fit_benchmark . mf-fit
 for fit in small_336_analytic small_336_autodiff large_1m_analytic_cholesky \
            large_1m_analytic_qr large_1m_autodiff_cholesky; do
   run_benchmark fit_benchmark "/$fit/" "fit-$fit"
+done
+
+# The CLI once on the TTC file, as a user runs it (read, convert, a
+# one-iteration fit, report): wall time, peak RSS and minor faults of the
+# whole process, five runs (the report takes the fastest). The fit stops
+# unconverged (exit 1), and time(1) notes that on a line of its own.
+for run in 1 2 3 4 5; do
+  /usr/bin/time -a -o "$out/process.jsonl" \
+    -f '{"bench": "process", "what": "ttc_fit", "seconds": %e, "max_rss_kb": %M, "minor_faults": %R}' \
+    "$tirefit" fit --model=magic-trick --columns=x:SA,fz:FZ,y:FY --data="$data/rig-1m.dat" \
+    --seeding=none --max-iterations=1 >/dev/null 2>&1 || true
 done
 
 echo "scipy/numpy peers ..." >&2

@@ -4,6 +4,10 @@
 #include <cstring>
 #include <unordered_set>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "util/huge_pages.h"
 #include "util/parallel.h"
 
@@ -136,13 +140,22 @@ Slice ReadSlice(std::string_view text, const std::string& source, size_t begin, 
 int64_t CountLineEnds(std::string_view text, size_t begin, size_t end) {
   const char* data = text.data();
   int64_t count = 0;
-  // In blocks whose counts fit 32 bits, so that the loop vectorises.
-  for (size_t block = begin; block < end; block += size_t{1} << 20) {
-    const size_t block_end = std::min(end, block + (size_t{1} << 20));
-    uint32_t in_block = 0;
-    for (size_t i = block; i < block_end; ++i) in_block += data[i] == '\n';
-    count += in_block;
+  size_t i = begin;
+#ifdef __SSE2__
+  // 16 bytes at a time: each lane of `lanes` counts the line feeds of its
+  // byte position for up to 255 steps, then the lanes are summed (psadbw).
+  const __m128i feed = _mm_set1_epi8('\n');
+  while (i + 16 <= end) {
+    __m128i lanes = _mm_setzero_si128();
+    for (int step = 0; step < 255 && i + 16 <= end; ++step, i += 16) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + i));
+      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(bytes, feed));  // a match is -1
+    }
+    const __m128i sums = _mm_sad_epu8(lanes, _mm_setzero_si128());
+    count += _mm_cvtsi128_si64(sums) + _mm_cvtsi128_si64(_mm_unpackhi_epi64(sums, sums));
   }
+#endif
+  for (; i < end; ++i) count += data[i] == '\n';
   if (std::memchr(data + begin, '\r', end - begin) == nullptr) return count;
   for (size_t i = begin; i < end; ++i) {
     count += text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n');
