@@ -119,7 +119,7 @@ Status LoadInputs(const Run& run, Inputs* inputs) {
 Status MakeDataFileOptions(const Run& run, DataFileOptions* options) {
   if (!StringToDataFormat(run.flags.data_format, &options->format)) {
     return Status::InvalidInput("--data-format: '" + run.flags.data_format +
-                                "' is not auto, csv or ttc");
+                                "' is not auto, csv, ttc or mat");
   }
   if (!ParseCsvDelimiter(run.flags.delimiter, &options->csv.delimiter)) {
     return Status::InvalidInput("--delimiter: '" + run.flags.delimiter + "' is not ',', ';' or tab");
@@ -252,7 +252,8 @@ std::vector<std::string> ClampedNotes(const ModelInfo& model, const std::vector<
   for (size_t k = 0; k < clamped.size(); ++k) {
     if (clamped[k] == 0) continue;
     notes.push_back(model.inputs[k].name + ": " + std::to_string(clamped[k]) +
-                    " rows outside the model's valid range, clamped to it");
+                    (clamped[k] == 1 ? " row" : " rows") +
+                    " outside the model's valid range, clamped to it");
   }
   return notes;
 }

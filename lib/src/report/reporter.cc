@@ -383,7 +383,8 @@ void PrintChannels(const std::vector<ChannelStats>& channels, std::ostream& out)
 }
 
 void PrintSeeding(const SeedingSummary& seeding, std::ostream& out) {
-  out << "\nSeeding (" << seeding.candidates.size() << " candidate starts, each fitted on "
+  out << "\nSeeding (" << seeding.candidates.size()
+      << (seeding.candidates.size() == 1 ? " candidate start" : " candidate starts") << ", each fitted on "
       << seeding.subsample_rows << " rows):\n";
   for (size_t i = 0; i < seeding.candidates.size(); ++i) {
     const SeedCandidate& c = seeding.candidates[i];
