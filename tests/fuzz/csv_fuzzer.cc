@@ -1,18 +1,22 @@
 // libFuzzer target: any bytes into the CSV reader. It must never crash,
 // hang or accept a non-finite number, and whatever it accepts must survive
-// FormatCsv -> ParseCsv unchanged. Built and run by tools/fuzz.sh.
+// FormatCsv -> ParseCsv unchanged; a read keeping some columns refuses or
+// accepts it alike. Built and run by tools/fuzz.sh.
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "kept_columns_check.h"
 #include "tirefit/io/csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   tirefit::Dataset dataset;
   const tirefit::Status status = tirefit::ParseCsv(text, "fuzz.csv", &dataset);
+  // A reader keeping some columns checks every cell as strictly.
+  tirefit::CheckKeptColumnsRead(text, "fuzz.csv", tirefit::DataFormat::kCsv, status, dataset);
   if (!status.ok()) {
     // Every refusal names the source and a line.
     if (status.message().rfind("fuzz.csv:", 0) != 0) std::abort();

@@ -1,14 +1,15 @@
 // libFuzzer target: any bytes into the TTC run-file reader. It must never
 // crash, hang or accept a non-finite number; whatever it accepts has one
 // unit per channel, is in SAE axes, and survives FormatTtc -> ParseTtc
-// unchanged (when FormatTtc can write its names and units). Built and run
-// by tools/fuzz.sh.
+// unchanged (when FormatTtc can write its names and units); a read keeping
+// some columns refuses or accepts it alike. Built and run by tools/fuzz.sh.
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "kept_columns_check.h"
 #include "tirefit/io/ttc_file.h"
 #include "tirefit/io/ttc_writer.h"
 
@@ -16,6 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   tirefit::Dataset dataset;
   const tirefit::Status status = tirefit::ParseTtc(text, "fuzz.dat", &dataset);
+  // A reader keeping some columns checks every cell as strictly.
+  tirefit::CheckKeptColumnsRead(text, "fuzz.dat", tirefit::DataFormat::kTtc, status, dataset);
   if (!status.ok()) {
     // Every refusal names the source and a line.
     if (status.message().rfind("fuzz.dat:", 0) != 0) std::abort();
