@@ -11,6 +11,15 @@
 #include "tirefit/io/file_io.h"
 
 namespace tirefit {
+namespace {
+
+// Smaller files are read: mapping, advising and unmapping a file of a few
+// pages costs more than copying it (TLB shoot-downs: 0.2 ms a 15 kB file
+// on the AMD VM, most of a batch's small fits), and there are no pages to
+// let go early.
+constexpr off_t kMinMappedBytes = off_t{1} << 20;
+
+}  // namespace
 
 FileText::~FileText() {
   if (map_ != nullptr) munmap(map_, map_size_);
@@ -19,11 +28,12 @@ FileText::~FileText() {
 Status FileText::Open(const std::string& path) {
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
   struct stat info;
-  const bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0;
+  const bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
+                       info.st_size >= kMinMappedBytes;
   void* map = regular ? mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0)
                       : MAP_FAILED;
   if (fd >= 0) close(fd);
-  if (map == MAP_FAILED) {  // not a regular file, or empty: read it whole
+  if (map == MAP_FAILED) {  // small, not a regular file, or empty: read it whole
     Status status = ReadFileToString(path, &read_);
     text_ = read_;
     return status;

@@ -9,9 +9,10 @@
 
 namespace tirefit {
 
-/// The bytes of a file for one pass of reading: a regular file is mapped
-/// read-only (no copy, and pages already read can be let go), anything
-/// else (a pipe, /dev/stdin) is read whole into memory.
+/// The bytes of a file for one pass of reading: a regular file of 1 MiB or
+/// more is mapped read-only (no copy, and pages already read can be let
+/// go), anything else (a small file, a pipe, /dev/stdin) is read whole into
+/// memory.
 class FileText {
  public:
   FileText() = default;
