@@ -58,6 +58,37 @@ def peer(records, **match):
     return found
 
 
+def cli_rows(directory, runs, peers, row):
+    """`tirefit grid` and `tirefit fit` run once per process on the 1.26 M-row
+    file (cli.jsonl): the fastest time each reports, against the warm
+    benchmark of the same work and against the peers."""
+    with open(os.path.join(directory, "cli.jsonl")) as f:
+        cli = [json.loads(line) for line in f if line.strip()]
+
+    def fastest(command):
+        return min(r["seconds"] for r in cli if r["command"] == command)
+
+    grid, warm_grid = fastest("grid"), find(runs, "RunGrid/seed_grid_1m_fast")
+    rate = warm_grid["cells"] * warm_grid["rows"] / grid
+    numpy = [r for r in peer(peers, bench="grid", points=1260000, mode="percell")
+             if r["cells"] == warm_grid["cells"]][0]
+    warm = grid / seconds(warm_grid)
+    row("tirefit grid, 1.26 M rows, once per process", "%.4g s, %.3g evals/s" % (grid, rate),
+        "numpy %.3g evals/s" % numpy["point_evals_per_s"],
+        "%.2fx warm (%.4g s), %.1fx numpy" % (warm, seconds(warm_grid), rate / numpy["point_evals_per_s"]),
+        "<= 1.3x warm, >= 1e9/s, >= 5x numpy",
+        warm <= 1.3 and rate >= 1e9 and rate / numpy["point_evals_per_s"] >= 5)
+    fit, warm_fit = fastest("fit"), find(runs, "RunSeededFit/large_1m_cli_defaults")
+    best = min(peer(peers, bench="fit", rows=1260000), key=lambda r: r["seconds"])
+    warm = fit / seconds(warm_fit)
+    cholesky = seconds(find(runs, "RunFit/large_1m_analytic_cholesky"))
+    row("tirefit fit, 1.26 M rows, once per process (seeded, QR)", "%.4g s" % fit,
+        "%s/%s %.4g s" % (best["method"], best["jac"], best["seconds"]),
+        "%.2fx warm (%.4g s; %.2fx the Cholesky fit), %.3fx fastest scipy" % (
+            warm, seconds(warm_fit), fit / cholesky, fit / best["seconds"]),
+        "<= 1.3x warm, <= 0.25x fastest scipy", warm <= 1.3 and fit / best["seconds"] <= 0.25)
+
+
 def magic_formula_rows(runs, peers, row):
     """The Magic Formula 5.2 Fy0 fit: the same numpy Fy0 (held to MFeval's
     values), data and start, against the fastest of scipy's methods."""
@@ -139,6 +170,7 @@ def main():
     row("fit 1.26 M rows: peak memory", "%.0f B/point" % large["peak_bytes_per_point"], "-", "-",
         "<= 200 B/point", large["peak_bytes_per_point"] <= 200)
 
+    cli_rows(directory, runs, peers, row)
     magic_formula_rows(runs, peers, row)
 
     # Ingestion.

@@ -84,6 +84,22 @@ grid128="A=9.5:9.75:0.0078125,B=30.5:31.5:0.0078125,P=2.25:2.5:0.0078125"
     --perturb=0.10 --methods=lm,trf --repeat=5
 } > "$out/peers.jsonl"
 
+echo "tirefit grid and fit once per process ..." >&2
+# The CLI as a user runs it (issue 8): `tirefit grid` and `tirefit fit` on
+# the 1.26 M-row file with their defaults, one run per process, five
+# processes each; the report takes the fastest time each reports (its
+# --format=json "seconds": the search or the fit, the work the benchmarks
+# time), against the warm benchmark of the same work.
+run_benchmark fit_benchmark "/large_1m_cli_defaults$" "fit-large_1m_cli_defaults"
+for run in 1 2 3 4 5; do
+  for command in grid fit; do
+    "$tirefit" "$command" --data="$data/beckman-1m.csv" --format=json 2>/dev/null |
+      /usr/bin/python3 -c 'import json, sys
+print(json.dumps({"bench": "cli", "command": sys.argv[1], "seconds": json.load(sys.stdin)["seconds"]}))' \
+        "$command"
+  done
+done > "$out/cli.jsonl"
+
 /usr/bin/python3 "$root/bench/report.py" "$out"
 
 # As users run it: whole processes, wall against wall (issue 8).
