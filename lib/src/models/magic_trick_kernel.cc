@@ -32,7 +32,8 @@ struct Columns {
   std::vector<double> log_abs_x;
   std::vector<double> nonzero;
   std::vector<double> w;
-  std::vector<double> y;
+  const double* y = nullptr;  // the data's own when no factor applies, else scaled_y
+  std::vector<double> scaled_y;  // c·y
 };
 
 // The kernel serves objectives of one channel (at any scale and row
@@ -64,9 +65,9 @@ struct ColumnSource {
     const size_t n = static_cast<size_t>(end - begin);
     columns->abs_x.resize(n);
     columns->w.resize(n);
-    const std::vector<double>& y =
-        objective->data().channels[static_cast<size_t>(objective->channels()[0])];
-    columns->y.assign(y.begin() + begin, y.begin() + end);
+    const double* y =
+        objective->data().channels[static_cast<size_t>(objective->channels()[0])].data() + begin;
+    columns->y = y;
     const double* rows = inputs.row(begin);
     const size_t stride = static_cast<size_t>(inputs.stride);
     double* abs_x = columns->abs_x.data();
@@ -77,13 +78,15 @@ struct ColumnSource {
       w[r] = load_scaled ? x * rows[r * stride + MagicTrick::kLoad] : x;
     }
     if (sqrt_weights != nullptr || scale != 1.0) {  // c·w and c·y (c = 1 changes no bit)
-      double* scaled_y = columns->y.data();
+      columns->scaled_y.resize(n);
+      double* scaled_y = columns->scaled_y.data();
       for (size_t r = 0; r < n; ++r) {
         const double factor =
             sqrt_weights == nullptr ? scale : scale * (*sqrt_weights)[static_cast<size_t>(begin) + r];
         w[r] *= factor;
-        scaled_y[r] *= factor;
+        scaled_y[r] = y[r] * factor;
       }
+      columns->y = scaled_y;
     }
     if (!with_logs) return;
     columns->log_abs_x.resize(n);
@@ -140,7 +143,7 @@ class BlockCost final : public ceres::CostFunction {
     if (jacobian != nullptr && !all_free) full.resize(static_cast<size_t>(n) * 3);
     Columns* columns = ThreadColumns();
     source_.Fill(begin_, begin_ + n, false, columns);
-    MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y.data(), n,
+    MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y, n,
                         p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP], residuals,
                         jacobian == nullptr ? nullptr : all_free ? jacobian : full.data());
     if (jacobian == nullptr || all_free) return true;
@@ -179,7 +182,7 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
     Columns* columns = ThreadColumns();
     source_.Fill(begin_, begin_ + n_, false, columns);
     const NormalEquations sums =
-        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y.data(), n_,
+        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y, n_,
                                   p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
     Eigen::Matrix3d jtj;
     jtj << sums.jtj[0], sums.jtj[1], sums.jtj[2], sums.jtj[1], sums.jtj[3], sums.jtj[4],
@@ -283,7 +286,7 @@ PairTable ProjectPairs(const ColumnSource& source, const GridValues& grid, int n
                         [&](size_t pair, double a_pow, const double* abs_x_pow,
                             const Columns& chunk, int n) {
                           double syg = 0.0, sgg = 0.0;
-                          ProjectionSums(abs_x_pow, chunk.w.data(), chunk.y.data(), n, a_pow, &syg,
+                          ProjectionSums(abs_x_pow, chunk.w.data(), chunk.y, n, a_pow, &syg,
                                          &sgg);
                           sums[2 * pair] += syg;
                           sums[2 * pair + 1] += sgg;
@@ -301,7 +304,7 @@ PairTable ProjectPairs(const ColumnSource& source, const GridValues& grid, int n
                         [&](size_t pair, double a_pow, const double* abs_x_pow,
                             const Columns& chunk, int n) {
                           sums[pair] += ProjectedResidualSum(abs_x_pow, chunk.w.data(),
-                                                             chunk.y.data(), n, a_pow,
+                                                             chunk.y, n, a_pow,
                                                              table.entries[2 * pair]);
                         });
   });
@@ -435,7 +438,7 @@ bool MagicTrickKernel::Residuals(const Objective& objective, const double* param
   Columns* columns = ThreadColumns();
   ColumnSource{&objective, load_scaled_}.Fill(begin, end, false, columns);
   const int n = static_cast<int>(end - begin);
-  MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y.data(), n,
+  MagicTrickResiduals(columns->abs_x.data(), columns->w.data(), columns->y, n,
                       params[MagicTrick::kA], params[MagicTrick::kB], params[MagicTrick::kP],
                       residuals, nullptr);
   const double scale = objective.scales()[0];
