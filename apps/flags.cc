@@ -3,18 +3,20 @@
 // Each description holds for every command that takes the flag, unless the
 // command's table in main.cc says otherwise for it.
 DEFINE_string(data, "",
-              "data file: a CSV with a header line or a TTC .dat run file ('-' for stdin; "
+              "data file: a CSV with a header line, a TTC .dat run file or its MATLAB .mat form "
+              "('-' for stdin, not for .mat; "
               "default: the bundled Beckman data, datasets/beckman-ferrari-fx.csv)");
 DEFINE_string(data_format, "auto",
-              "auto, csv or ttc (auto: ttc for a .dat file or one whose second line names the "
-              "channels ET and FZ, else csv)");
+              "auto, csv, ttc or mat (auto: mat for a .mat file or one that starts 'MATLAB 5.0 "
+              "MAT-file' or 'MATLAB 7.3 MAT-file', ttc for a .dat file or one whose second line "
+              "names the channels ET and FZ, else csv)");
 DEFINE_string(delimiter, "", ", ; or tab: the CSV delimiter (default: detected from the header)");
 DEFINE_string(units, "",
               "COLUMN:UNIT,... units of data columns, e.g. SA:deg,FZ:kN,P:psi, converted to SI "
-              "on load (default: SI for CSV, the units line of a TTC file)");
+              "on load (default: SI for CSV, the units line of a TTC file, channel.units of a .mat)");
 DEFINE_string(axes, "",
               "iso or sae: the sign convention of the data, turned to ISO-W on load (default: "
-              "iso for CSV, sae for TTC)");
+              "iso for CSV, sae for TTC and .mat)");
 DEFINE_string(where, "",
               "COLUMN:LO..HI,... keep only the rows whose value of each COLUMN lies within "
               "LO..HI (inclusive; either bound may be left out: ET:30.. drops the first 30 s), in "

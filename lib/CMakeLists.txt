@@ -13,6 +13,7 @@ add_library(tirefit
   src/io/dataset.cc
   src/io/file_io.cc
   src/io/file_text.cc
+  src/io/mat_file.cc
   src/io/tir_file.cc
   src/io/tir_units.cc
   src/io/ttc_file.cc
@@ -81,11 +82,16 @@ set_source_files_properties(src/solve/gram.cc PROPERTIES
 set_source_files_properties(src/models/magic_formula_simd.cc PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-fno-builtin-sin;-fno-builtin-cos;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 target_link_libraries(tirefit PRIVATE mvec)
+# MATLAB .mat run files are read with matio (Debian: libmatio-dev), used
+# privately: a static libtirefit's users find it again (tirefitConfig.cmake);
+# global for the tests, which write their .mat files with it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+target_link_libraries(tirefit PRIVATE PkgConfig::MATIO)
 
 # tirefit::plot: the figures of a fit, drawn with PLplot (Debian:
 # libplplot-dev, plplot-driver-cairo); kept apart so that the core library
 # does not depend on it.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 add_library(tirefit_plot src/report/plots.cc)
 add_library(tirefit::plot ALIAS tirefit_plot)

@@ -709,7 +709,7 @@ TEST_F(CliDataFileTest, BadDataFileFlagsExitTwoNamingTheFlag) {
     std::vector<std::string> flags;
     const char* message;
   } cases[] = {
-      {{"--data-format=mat"}, "tirefit: --data-format: 'mat' is not auto, csv or ttc\n"},
+      {{"--data-format=xlsx"}, "tirefit: --data-format: 'xlsx' is not auto, csv, ttc or mat\n"},
       {{"--delimiter=|"}, "tirefit: --delimiter: '|' is not ',', ';' or tab\n"},
       {{"--axes=nasa"}, "tirefit: --axes: 'nasa' is not iso or sae\n"},
       {{"--units=SA"}, "tirefit: --units: 'SA' is not COLUMN:UNIT\n"},

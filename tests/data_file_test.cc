@@ -285,7 +285,7 @@ TEST(DataFileTest, FormatFromTheExtensionTheContentOrTheOption) {
   DataFormat format;
   EXPECT_TRUE(StringToDataFormat("ttc", &format));
   EXPECT_EQ(format, DataFormat::kTtc);
-  EXPECT_FALSE(StringToDataFormat("mat", &format));
+  EXPECT_FALSE(StringToDataFormat("xlsx", &format));  // "mat": tests/mat_file_test.cc
 }
 
 TEST(DataFileTest, UnitsAndAxesOptionsOverTheFiles) {

@@ -13,6 +13,7 @@
 #include "tirefit/io/data_file.h"
 #include "tirefit/io/dataset.h"
 #include "tirefit/io/file_io.h"
+#include "tirefit/io/mat_file.h"
 #include "tirefit/io/tir_file.h"
 #include "tirefit/io/ttc_file.h"
 #include "tirefit/io/ttc_writer.h"

@@ -5,6 +5,7 @@
 
 #include "io/file_text.h"
 #include "io/table_readers.h"
+#include "tirefit/io/mat_file.h"
 #include "tirefit/io/ttc_file.h"
 #include "tirefit/io/units.h"
 #include "util/split.h"
@@ -20,6 +21,11 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 bool IsTtc(std::string_view text, const std::string& source, DataFormat format) {
   if (format != DataFormat::kAuto) return format == DataFormat::kTtc;
   return EndsWith(source, ".dat") || EndsWith(source, ".DAT") || LooksLikeTtc(text);
+}
+
+bool IsMat(const std::string& path, DataFormat format) {
+  if (format != DataFormat::kAuto) return format == DataFormat::kMat;
+  return EndsWith(path, ".mat") || EndsWith(path, ".MAT") || FileLooksLikeMat(path);
 }
 
 // Sets the units "COLUMN:UNIT,..." names (--units) on `dataset`'s columns.
@@ -55,12 +61,36 @@ std::vector<std::string> KeptColumns(const DataFileOptions& options) {
   return columns;
 }
 
+// --units and --axes over what a reader read.
+Status ApplyUnitsAndAxes(const DataFileOptions& options, Dataset* dataset) {
+  const Status status = ApplyUnits(options.units, dataset);
+  if (status.ok() && options.axes.has_value()) dataset->set_axes(*options.axes);
+  return status;
+}
+
+// ReadDataFile for a MATLAB file, which matio opens by its path.
+Status ReadMatDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset) {
+  std::string error;
+  if (!options.IsValid(&error)) return Status::InvalidInput(error);
+  Dataset result;
+  Status status = ReadMat(path, KeptColumns(options), &result);
+  if (status.ok()) status = ApplyUnitsAndAxes(options, &result);
+  if (!status.ok()) return status;
+  *dataset = std::move(result);
+  return Status::Ok();
+}
+
 // ParseDataFile over `text`, `release` as TableReading's.
 Status ParseDataText(std::string_view text, const std::string& source,
                      const DataFileOptions& options,
                      const std::function<void(size_t, size_t)>& release, Dataset* dataset) {
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidInput(error);
+  if (options.format == DataFormat::kMat ||
+      (options.format == DataFormat::kAuto && LooksLikeMat(text))) {
+    return Status::InvalidInput(source + ": a MATLAB .mat file is read from its path (matio opens "
+                                         "files by name), not from standard input or memory");
+  }
   TableReading reading;
   reading.columns = KeptColumns(options);
   reading.release = release;
@@ -68,9 +98,8 @@ Status ParseDataText(std::string_view text, const std::string& source,
   Status status = IsTtc(text, source, options.format)
                       ? ParseTtcTable(text, source, reading, &result)
                       : ParseCsvTable(text, source, options.csv, reading, &result);
-  if (status.ok()) status = ApplyUnits(options.units, &result);
+  if (status.ok()) status = ApplyUnitsAndAxes(options, &result);
   if (!status.ok()) return status;
-  if (options.axes.has_value()) result.set_axes(*options.axes);
   *dataset = std::move(result);
   return Status::Ok();
 }
@@ -82,12 +111,14 @@ const char* DataFormatToString(DataFormat format) {
     case DataFormat::kAuto: return "auto";
     case DataFormat::kCsv: return "csv";
     case DataFormat::kTtc: return "ttc";
+    case DataFormat::kMat: return "mat";
   }
   return "?";
 }
 
 bool StringToDataFormat(const std::string& text, DataFormat* format) {
-  for (DataFormat candidate : {DataFormat::kAuto, DataFormat::kCsv, DataFormat::kTtc}) {
+  for (DataFormat candidate :
+       {DataFormat::kAuto, DataFormat::kCsv, DataFormat::kTtc, DataFormat::kMat}) {
     if (text == DataFormatToString(candidate)) {
       *format = candidate;
       return true;
@@ -105,6 +136,7 @@ Status ParseDataFile(const std::string& text, const std::string& source,
 
 Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset) {
   const bool standard_input = path == "-";
+  if (!standard_input && IsMat(path, options.format)) return ReadMatDataFile(path, options, dataset);
   FileText file;
   Status status = file.Open(standard_input ? "/dev/stdin" : path);
   if (!status.ok()) return status;

@@ -14,12 +14,14 @@ namespace tirefit {
 
 /// The layout of a data file.
 enum class DataFormat {
-  kAuto,  ///< TTC for a `.dat` path or a text LooksLikeTtc, else CSV.
+  kAuto,  ///< MAT for a `.mat` path or a file LooksLikeMat; TTC for a `.dat`
+          ///< path or a text LooksLikeTtc; else CSV.
   kCsv,   ///< ReadCsv
   kTtc,   ///< ReadTtc
+  kMat,   ///< ReadMat (from a path only)
 };
 
-/// "auto", "csv", "ttc", as --data-format spells them.
+/// "auto", "csv", "ttc", "mat", as --data-format spells them.
 const char* DataFormatToString(DataFormat format);
 bool StringToDataFormat(const std::string& text, DataFormat* format);
 
@@ -48,14 +50,15 @@ constexpr char kStandardInputName[] = "<stdin>";
 
 /// Reads the data file `path` ("-": standard input, read whole) as
 /// `options` say into `dataset`, every column in the file's units and axes
-/// (MakeTireData converts the columns a model reads). Errors as ReadCsv and
-/// ReadTtc give them; a --units item that is not COLUMN:UNIT, names a
+/// (MakeTireData converts the columns a model reads). Errors as ReadCsv,
+/// ReadTtc and ReadMat give them (a MATLAB file on standard input:
+/// kInvalidInput, matio reads files by name); a --units item that is not COLUMN:UNIT, names a
 /// column the file does not have, or an unknown unit: kInvalidInput
 /// "--units: ...".
 Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset);
 
 /// ReadDataFile for text in memory; `source` names it (and, under kAuto,
-/// a source ending in ".dat" is TTC).
+/// a source ending in ".dat" is TTC). Not for MATLAB files (kInvalidInput).
 Status ParseDataFile(const std::string& text, const std::string& source,
                      const DataFileOptions& options, Dataset* dataset);
 
