@@ -23,6 +23,7 @@
 
 #include "tirefit/data/row_groups.h"
 #include "tirefit/io/csv.h"
+#include "tirefit/io/data_file.h"
 #include "tirefit/io/dataset.h"
 #include "tirefit/models/model.h"
 #include "tirefit/solve/objective.h"
@@ -157,6 +158,21 @@ TEST(MakeTireDataTest, MissingColumnListsAvailableColumns) {
   EXPECT_THAT(status.message(), HasSubstr("no column 'slip_ratio' for variable 'x'"));
   EXPECT_THAT(status.message(), HasSubstr("columns: slip, load, force"));
   EXPECT_THAT(status.message(), HasSubstr("--columns=x:COLUMN"));
+}
+
+// Read keeping only the model's columns (as the CLI reads), a file with
+// none of them keeps no column: the missing column is still the error, not
+// "no data rows" (a regression the doc check caught).
+TEST(MakeTireDataTest, MissingColumnWhenOnlyTheModelsColumnsAreKept) {
+  DataFileOptions options;
+  options.columns = ColumnsForModel(Info("magic-trick"), {});
+  Dataset dataset;
+  ASSERT_TRUE(ParseDataFile("slip,load,force\n0.1,1,2\n0.2,1,2\n", "rig.csv", options, &dataset).ok());
+  ASSERT_EQ(dataset.num_columns(), 0);
+  TireData data;
+  const Status status = MakeTireData(dataset, Info("magic-trick"), {}, &data);
+  EXPECT_THAT(status.message(), HasSubstr("rig.csv: no column 'slip_ratio' for variable 'x'"));
+  EXPECT_THAT(status.message(), HasSubstr("columns: slip, load, force"));
 }
 
 TEST(MakeTireDataTest, MissingRemappedColumn) {

@@ -191,7 +191,11 @@ Status MakeTireData(const Dataset& dataset, const ModelInfo& model, const Column
       return Status::InvalidInput("model " + model.name + " has no variable '" + variable + "'");
     }
   }
-  if (dataset.num_rows() == 0) return Status::InvalidInput(dataset.source() + ": no data rows");
+  // A file read for the model's columns keeps none when it has none of
+  // them: then the missing column is the error (ReadVariable), not the rows.
+  if (dataset.num_rows() == 0 && dataset.num_columns() > 0) {
+    return Status::InvalidInput(dataset.source() + ": no data rows");
+  }
   TireData result;
   result.source = dataset.source();
   result.first_line = dataset.first_line();
