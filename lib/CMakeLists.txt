@@ -87,7 +87,9 @@ target_link_libraries(tirefit PRIVATE mvec)
 # global for the tests, which write their .mat files with it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-target_link_libraries(tirefit PRIVATE PkgConfig::MATIO)
+# zlib checks a MAT 7 file's compressed variables before matio reads them.
+find_package(ZLIB REQUIRED)
+target_link_libraries(tirefit PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 
 # tirefit::plot: the figures of a fit, drawn with PLplot (Debian:
 # libplplot-dev, plplot-driver-cairo); kept apart so that the core library

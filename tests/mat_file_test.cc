@@ -304,7 +304,9 @@ TEST(MatFileTest, AMatlab4FileOrAMissingOneIsRefused) {
 // Every prefix of a file of each form is refused cleanly (never a crash or
 // a hang), but for those that end where a variable does: a MAT 5 file of
 // fewer variables, which reads as those. A MAT-file header before bytes
-// that are no variables is refused too.
+// that are no variables is refused too; a compressed file with any byte
+// changed is refused (zlib's check) or, where the change alters nothing
+// inflated, reads the same.
 TEST(MatFileTest, TruncatedOrDamagedFilesAreRefusedWithoutACrash) {
   for (const Form& form : kForms) {
     SCOPED_TRACE(form.name);
@@ -341,6 +343,21 @@ TEST(MatFileTest, TruncatedOrDamagedFilesAreRefusedWithoutACrash) {
     }
     // Cut after SA, after FY and after tireid (before the channel list).
     EXPECT_EQ(shorter_files, form.version == MAT_FT_MAT5 ? 3 : 0);
+    for (size_t i = 0; form.compressed && i < whole.size(); ++i) {
+      std::string damaged = whole;
+      damaged[i] = static_cast<char>(damaged[i] ^ 0x5A);
+      WriteBytes(cut, damaged);
+      Dataset d;
+      const Status status = ReadMat(cut, {}, &d);
+      if (status.ok()) {  // the header's text, or bits the inflated bytes do not depend on
+        ASSERT_EQ(d.column_names(), expected.column_names()) << i;
+        ASSERT_EQ(d.column(0), expected.column(0)) << i;
+        ASSERT_EQ(d.column(1), expected.column(1)) << i;
+        ASSERT_EQ(d.unit(1), "lb") << i;
+        continue;
+      }
+      ASSERT_EQ(status.code(), StatusCode::kInvalidInput) << i;
+    }
     std::string garbage = whole.substr(0, 128);
     for (int i = 0; i < 1000; ++i) garbage += static_cast<char>((i * 7919 + 13) % 251);
     WriteBytes(cut, garbage);

@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libceres-dev libeigen3-dev libgflags-dev libgoogle-glog-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfast-float-dev
-  libplplot-dev plplot-driver-cairo libmatio-dev
+  libplplot-dev plplot-driver-cairo libmatio-dev zlib1g-dev
   python3 python3-numpy python3-scipy
   parallel
   clang libclang-rt-14-dev

@@ -2,6 +2,7 @@
 
 #include <matio.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -296,11 +297,31 @@ uint32_t Word(const unsigned char* bytes, bool swapped) {
                  : (uint32_t{bytes[3]} << 24 | uint32_t{bytes[2]} << 16 | uint32_t{bytes[1]} << 8 | bytes[0]);
 }
 
+// Whether `bytes` (a compressed variable of a MAT 7 file) are a whole zlib
+// stream, its Adler-32 checked: matio reads a damaged one without a word,
+// and what it inflates to can make it allocate without bound.
+bool IsWholeZlibStream(std::string& bytes) {
+  z_stream stream = {};
+  if (inflateInit(&stream) != Z_OK) return false;
+  stream.next_in = reinterpret_cast<Bytef*>(bytes.data());
+  stream.avail_in = static_cast<uInt>(bytes.size());
+  std::vector<Bytef> out(1 << 16);
+  int result = Z_OK;
+  while (result == Z_OK) {
+    stream.next_out = out.data();
+    stream.avail_out = static_cast<uInt>(out.size());
+    result = inflate(&stream, Z_NO_FLUSH);
+  }
+  inflateEnd(&stream);
+  return result == Z_STREAM_END;
+}
+
 // Checks that the top-level data elements of MAT 5 / 7 file `path` (a
 // 128-byte header, then elements of an 8-byte tag, type and size, and
-// their bytes, padded to 8 unless compressed) end where the file does:
-// matio stops at a truncated element without a word, and the variables
-// after it (the `channel` list with the units, say) would be missing.
+// their bytes, padded to 8 unless compressed) end where the file does, and
+// that each compressed one inflates whole: matio stops at a truncated
+// element without a word, and the variables after it (the `channel` list
+// with the units, say) would be missing.
 Status CheckMat5Elements(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
   if (file == nullptr) return Status::IoError(path + ": cannot open: " + std::strerror(errno));
@@ -327,6 +348,14 @@ Status CheckMat5Elements(const std::string& path) {
       return Status::InvalidInput(path + ": truncated: the variable at byte " + std::to_string(position) +
                                   " needs " + std::to_string(end - position) + " bytes, the file has " +
                                   std::to_string(size - position) + " more");
+    }
+    if (type == MAT_T_COMPRESSED) {
+      std::string compressed(bytes, '\0');
+      if (std::fread(compressed.data(), 1, compressed.size(), file.get()) != compressed.size() ||
+          !IsWholeZlibStream(compressed)) {
+        return Status::InvalidInput(path + ": the compressed variable at byte " +
+                                    std::to_string(position) + " is damaged (it does not inflate whole)");
+      }
     }
     position = end;
   }
