@@ -14,6 +14,7 @@ add_library(tirefit
   src/io/file_io.cc
   src/io/file_text.cc
   src/io/mat_file.cc
+  src/io/matio_library.cc
   src/io/tir_file.cc
   src/io/tir_units.cc
   src/io/ttc_file.cc
@@ -82,14 +83,26 @@ set_source_files_properties(src/solve/gram.cc PROPERTIES
 set_source_files_properties(src/models/magic_formula_simd.cc PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-fno-builtin-sin;-fno-builtin-cos;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 target_link_libraries(tirefit PRIVATE mvec)
-# MATLAB .mat run files are read with matio (Debian: libmatio-dev), used
-# privately: a static libtirefit's users find it again (tirefitConfig.cmake);
-# global for the tests, which write their .mat files with it.
+# MATLAB .mat run files are read with matio (Debian: libmatio-dev), loaded
+# with dlopen when the first one is read (src/io/matio_library.h: it brings
+# 31 shared libraries with HDF5, too many to load in every process), so only
+# its header is used at build time; global for the tests, which write their
+# .mat files with it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+find_library(TIREFIT_MATIO_LIBRARY NAMES matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
+file(REAL_PATH "${TIREFIT_MATIO_LIBRARY}" _matio_file)
+get_filename_component(_matio_file "${_matio_file}" NAME)
+string(REGEX MATCH "^libmatio\\.so\\.[0-9]+" TIREFIT_MATIO_SONAME "${_matio_file}")
+if(NOT TIREFIT_MATIO_SONAME)
+  message(FATAL_ERROR "matio: cannot tell the soname of ${TIREFIT_MATIO_LIBRARY} (${_matio_file})")
+endif()
+target_include_directories(tirefit PRIVATE ${MATIO_INCLUDE_DIRS})
+set_source_files_properties(src/io/matio_library.cc PROPERTIES
+  COMPILE_DEFINITIONS "TIREFIT_MATIO_SONAME=\"${TIREFIT_MATIO_SONAME}\"")
 # zlib checks a MAT 7 file's compressed variables before matio reads them.
 find_package(ZLIB REQUIRED)
-target_link_libraries(tirefit PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
+target_link_libraries(tirefit PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # tirefit::plot: the figures of a fit, drawn with PLplot (Debian:
 # libplplot-dev, plplot-driver-cairo); kept apart so that the core library

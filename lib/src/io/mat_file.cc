@@ -1,6 +1,5 @@
 #include "tirefit/io/mat_file.h"
 
-#include <matio.h>
 #include <sys/stat.h>
 #include <zlib.h>
 
@@ -12,16 +11,27 @@
 #include <memory>
 #include <mutex>
 
+#include <glog/logging.h>
+
+#include "io/matio_library.h"
 #include "tirefit/io/ttc_file.h"
 
 namespace tirefit {
 namespace {
 
+// matio's functions: ReadMat has loaded them (LoadMatio) before any use.
+const MatioLibrary& Matio() {
+  std::string error;
+  const MatioLibrary* library = LoadMatio(&error);
+  CHECK(library != nullptr) << "matio used before ReadMat loaded it: " << error;
+  return *library;
+}
+
 struct MatCloser {
-  void operator()(mat_t* mat) const { Mat_Close(mat); }
+  void operator()(mat_t* mat) const { Matio().Close(mat); }
 };
 struct VarFreer {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+  void operator()(matvar_t* var) const { Matio().VarFree(var); }
 };
 using MatFile = std::unique_ptr<mat_t, MatCloser>;
 using MatVar = std::unique_ptr<matvar_t, VarFreer>;
@@ -55,7 +65,7 @@ void KeepComplaint(int level, char* message) {
 
 void InstallLog() {
   static std::once_flag once;
-  std::call_once(once, [] { Mat_LogInitFunc("tirefit", KeepComplaint); });
+  std::call_once(once, [] { Matio().LogInitFunc("tirefit", KeepComplaint); });
 }
 
 // " (matio: COMPLAINT)", or "".
@@ -201,8 +211,8 @@ matvar_t* Element(const matvar_t& var, size_t count, size_t index) {
 
 // Field `field` of the 1x1 struct `list`, or nullptr.
 matvar_t* FieldOf(const matvar_t& list, const char* field) {
-  const size_t count = Mat_VarGetNumberOfFields(const_cast<matvar_t*>(&list));
-  char* const* names = Mat_VarGetStructFieldnames(&list);
+  const size_t count = Matio().VarGetNumberOfFields(const_cast<matvar_t*>(&list));
+  char* const* names = Matio().VarGetStructFieldnames(&list);
   if (VectorLength(list) != 1 || names == nullptr) return nullptr;
   for (size_t i = 0; i < count; ++i) {
     if (names[i] != nullptr && std::strcmp(names[i], field) == 0) return Element(list, count, i);
@@ -262,7 +272,7 @@ Status FindChannels(mat_t* mat, const std::string& path, const std::vector<MatVa
     return Status::Ok();
   }
   ClearComplaint();
-  MatVar list(Mat_VarRead(mat, "channel"));
+  MatVar list(Matio().VarRead(mat, "channel"));
   if (list == nullptr || list->class_type != MAT_C_STRUCT || !Complaint().empty()) {
     return Status::InvalidInput(path + ": the struct 'channel' cannot be read, the file is "
                                        "truncated or damaged" + ComplaintSuffix());
@@ -370,9 +380,9 @@ Status OpenMat(const std::string& path, MatFile* mat) {
     return Status::IoError(path + ": cannot open: " + std::strerror(errno));
   }
   if (S_ISDIR(info.st_mode)) return Status::IoError(path + ": is a directory, not a file");
-  mat->reset(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+  mat->reset(Matio().Open(path.c_str(), MAT_ACC_RDONLY));
   if (*mat != nullptr) {
-    switch (Mat_GetVersion(mat->get())) {
+    switch (Matio().GetVersion(mat->get())) {
       case MAT_FT_MAT5: return CheckMat5Elements(path);
       case MAT_FT_MAT73: return Status::Ok();  // HDF5 checks the file's length itself
       default:
@@ -395,7 +405,7 @@ Status ReadMatLocked(const std::string& path, const std::vector<std::string>& co
   Status status = OpenMat(path, &mat);
   if (!status.ok()) return status;
   std::vector<MatVar> variables;
-  while (matvar_t* var = Mat_VarReadNextInfo(mat.get())) variables.emplace_back(var);
+  while (matvar_t* var = Matio().VarReadNextInfo(mat.get())) variables.emplace_back(var);
   if (!Complaint().empty()) {
     return Status::InvalidInput(path + ": the file is truncated or damaged after " +
                                 std::to_string(variables.size()) + " variables" + ComplaintSuffix());
@@ -431,7 +441,7 @@ Status ReadMatLocked(const std::string& path, const std::vector<std::string>& co
   for (const Channel& channel : channels) {
     if (!Kept(columns, channel.name)) continue;
     ClearComplaint();
-    MatVar var(Mat_VarRead(mat.get(), channel.name.c_str()));
+    MatVar var(Matio().VarRead(mat.get(), channel.name.c_str()));
     std::vector<double> values;
     if (var == nullptr || !Complaint().empty() || VectorLength(*var) != VectorLength(*first) ||
         !ValuesOf(*var, &values)) {
@@ -468,6 +478,10 @@ const std::vector<std::pair<std::string, std::string>>& MatDefaultUnits() {
 
 Status ReadMat(const std::string& path, const std::vector<std::string>& columns, Dataset* dataset) {
   std::lock_guard<std::mutex> lock(MatioMutex());
+  std::string error;
+  if (LoadMatio(&error) == nullptr) {
+    return Status::IoError(path + ": reading a .mat file needs matio (Debian: libmatio11): " + error);
+  }
   InstallLog();
   return ReadMatLocked(path, columns, dataset);
 }
