@@ -30,4 +30,14 @@ target_compile_definitions(tirefit_cli PRIVATE
   TIREFIT_DATASET_FROM_BINARY="${TIREFIT_DATASET_FROM_BINARY}")
 target_link_libraries(tirefit_cli PRIVATE tirefit tirefit_plot gflags glog::glog nlohmann_json::nlohmann_json
   tirefit_warnings)
+# The CLI allocates with jemalloc (Debian: libjemalloc-dev), configured for
+# transparent huge pages (malloc_conf.cc): fresh memory is most of what a
+# large fit costs beyond its arithmetic. Not under the sanitizers, which
+# bring their own allocator.
+if(NOT TIREFIT_SANITIZE)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_sources(tirefit_cli PRIVATE malloc_conf.cc)
+  target_link_libraries(tirefit_cli PRIVATE PkgConfig::JEMALLOC)
+endif()
 install(TARGETS tirefit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfast-float-dev
   libplplot-dev plplot-driver-cairo libmatio-dev zlib1g-dev
   python3 python3-numpy python3-scipy
-  parallel
+  parallel libjemalloc-dev
   clang libclang-rt-14-dev
 )
 
