@@ -43,17 +43,11 @@ struct Job {
   BatchRow result;
 };
 
-// `name` with underscores for dashes, as gflags spells a flag.
-std::string Underscored(std::string name) {
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
-}
-
 // The cell of `column` (spelt with dashes or underscores in the header), ""
 // when the manifest has no such column.
 std::string Cell(const TextTable& manifest, const TextTable::Row& row, const std::string& column) {
   for (size_t j = 0; j < manifest.columns.size(); ++j) {
-    if (Underscored(manifest.columns[j]) == Underscored(column)) return row.cells[j];
+    if (FlagName(manifest.columns[j]) == FlagName(column)) return row.cells[j];
   }
   return "";
 }
@@ -94,7 +88,7 @@ Status CheckColumns(const TextTable& manifest, const Command& fit) {
   std::map<std::string, std::string> flags;  // each flag in one column
   for (const std::string& column : manifest.columns) {
     if (column == "id") continue;
-    const auto [it, fresh] = flags.emplace(Underscored(column), column);
+    const auto [it, fresh] = flags.emplace(FlagName(column), column);
     if (!fresh) {
       return Status::InvalidInput(where + "columns '" + it->second + "' and '" + column +
                                   "' set the same flag");
@@ -102,7 +96,7 @@ Status CheckColumns(const TextTable& manifest, const Command& fit) {
     Status status = CheckFlagName(fit, column);
     if (!status.ok()) return Status::InvalidInput(where + "column '" + column + "': " + status.message());
     for (const auto& [flag, why] : kNotPerRow) {
-      if (Underscored(column) == flag) {
+      if (FlagName(column) == flag) {
         return Status::InvalidInput(where + "column '" + column + "': not a row's flag (" + why + ")");
       }
     }
@@ -188,10 +182,8 @@ bool Resume(const Settings& flags, Job* job) {
   if (!ReadFileToString(flags.json, &text).ok()) return false;
   BatchRow row;
   row.id = job->result.id;
-  if (!ReadFitReport(text, flags.json, &row).ok()) return false;
-  const auto json = nlohmann::json::parse(text, nullptr, false);
-  if (!json.value("converged", false)) return false;
-  row.seconds = json.value("seconds", 0.0);
+  bool converged = false;
+  if (!ReadFitReport(text, flags.json, &row, &converged).ok() || !converged) return false;
   row.status = StatusOfExitCode(0);
   job->result = std::move(row);
   return true;

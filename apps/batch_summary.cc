@@ -122,7 +122,8 @@ std::string StatusOfExitCode(int exit_code) {
   return exit_code == 0 ? "ok" : exit_code == 1 ? "failed" : "input-error";
 }
 
-Status ReadFitReport(const std::string& text, const std::string& source, BatchRow* row) {
+Status ReadFitReport(const std::string& text, const std::string& source, BatchRow* row,
+                     bool* converged) {
   const Json json = Json::parse(text, nullptr, false);
   if (json.is_discarded() || !json.is_object() || !json.contains("params") ||
       !json["params"].is_object() || !json.value("iterations", Json()).is_number_integer() ||
@@ -133,6 +134,8 @@ Status ReadFitReport(const std::string& text, const std::string& source, BatchRo
   row->chi2 = ToDouble(json.value("chi2", Json()));
   row->rms = ToDouble(json.value("rms", Json()));
   row->iterations = json["iterations"].get<int>();
+  row->seconds = ToDouble(json.value("seconds", Json()));
+  *converged = json["converged"].get<bool>();
   for (const Json& warning : json.value("warnings", Json::array())) {
     if (warning.is_string()) AddMessage("warning: " + warning.get<std::string>(), row);
   }

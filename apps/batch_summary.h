@@ -35,10 +35,12 @@ struct BatchRow {
 /// "ok" (0), "failed" (1) or "input-error" (2).
 std::string StatusOfExitCode(int exit_code);
 
-/// The χ², RMS, iterations, parameters and warnings of a fit's JSON report
-/// (what `tirefit fit --json` writes) into `row`; kInvalidInput naming
-/// `source` when the text is not such a report.
-Status ReadFitReport(const std::string& json, const std::string& source, BatchRow* row);
+/// The χ², RMS, iterations, seconds, parameters and warnings of a fit's
+/// JSON report (what `tirefit fit --json` writes) into `row`, and whether
+/// the fit converged; kInvalidInput naming `source` when the text is not
+/// such a report.
+Status ReadFitReport(const std::string& json, const std::string& source, BatchRow* row,
+                     bool* converged);
 
 /// The χ², RMS, iterations, parameters and warnings of the fit of
 /// `report` (which has one) into `row`, as ReadFitReport reads them from

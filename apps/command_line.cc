@@ -68,8 +68,7 @@ Status ResolveFlag(const Command& command, const std::string& argument, std::str
                    std::string* value, gflags::CommandLineFlagInfo* info) {
   const size_t equals = argument.find('=');
   const std::string typed = argument.substr(0, equals);  // "--tir-out", as written
-  *name = typed.substr(2);
-  std::replace(name->begin(), name->end(), '-', '_');  // --tir-out is --tir_out
+  *name = FlagName(typed.substr(2));
   const bool known = Known(command, *name, info);
   if (equals != std::string::npos) {
     *value = argument.substr(equals + 1);
@@ -132,9 +131,13 @@ Status CheckOutputsAreNotInputs(const Command& command) {
 
 }  // namespace
 
+std::string FlagName(std::string spelled) {
+  std::replace(spelled.begin(), spelled.end(), '-', '_');
+  return spelled;
+}
+
 Status CheckFlagName(const Command& command, const std::string& name) {
-  std::string underscored = name;
-  std::replace(underscored.begin(), underscored.end(), '-', '_');
+  const std::string underscored = FlagName(name);
   gflags::CommandLineFlagInfo info;
   return Known(command, underscored, &info) ? Status::Ok()
                                             : UnknownFlag(command, "--" + name, underscored);

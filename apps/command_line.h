@@ -38,6 +38,10 @@ struct Command {
 /// flag) when --help is among the arguments.
 Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
 
+/// The gflag a flag name stands for: "tir-out" is tir_out (a dash in a
+/// name is an underscore).
+std::string FlagName(std::string spelled);
+
 /// Ok if `command` takes the flag `name` (dashes or underscores), else
 /// kInvalidInput "COMMAND: unknown flag --NAME; did you mean ...?".
 Status CheckFlagName(const Command& command, const std::string& name);
