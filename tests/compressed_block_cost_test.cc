@@ -210,6 +210,57 @@ TEST(CompressedBlockCost, CostFunctionWithAndWithoutJacobian) {
   EXPECT_EQ(jc.row(4).norm(), 0.0);  // [R; 0]
 }
 
+// The residuals and Jacobian of `problem` at its current parameter values.
+struct Values {
+  std::vector<double> residuals;
+  std::vector<double> jacobian;
+};
+
+Values EvaluateAt(ceres::Problem* problem, bool with_jacobian) {
+  Values out;
+  double cost = 0.0;
+  ceres::CRSMatrix crs;
+  problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, &out.residuals, nullptr,
+                    with_jacobian ? &crs : nullptr);
+  out.jacobian = crs.values;
+  return out;
+}
+
+TEST(CompressedBlockCost, KernelBlocksReuseTheirSumsOnlyAtTheSameParameters) {
+  // The kernel's normal-equation blocks keep the sums of their last
+  // evaluation for a Jacobian asked at the same parameters (Ceres' trial
+  // step, then the step taken). Whatever came before, an evaluation must
+  // be bit for bit that of a fresh problem at the same point.
+  const Model& model = *FindModel("magic-trick");
+  const TireData data = testing::BeckmanData();
+  const std::unique_ptr<Objective> objective =
+      MakeObjective(model, data, Options(Derivatives::kAnalytic, true));
+  ASSERT_NE(objective, nullptr);
+  const std::vector<double> p1 = {9.625, 31.0, 2.375};
+  const std::vector<double> p2 = {9.5, 30.6, 2.39};
+  auto fresh = [&](const std::vector<double>& params, bool with_jacobian) {
+    std::vector<double> free_values = objective->FreeValues(params);
+    ceres::Problem problem;
+    objective->AddResidualBlocks(params, free_values.data(), &problem);
+    return EvaluateAt(&problem, with_jacobian);
+  };
+  std::vector<double> free_values = objective->FreeValues(p1);
+  ceres::Problem problem;
+  objective->AddResidualBlocks(p1, free_values.data(), &problem);
+  const Values at_p1 = EvaluateAt(&problem, false);  // sums of p1 kept
+  EXPECT_EQ(at_p1.residuals, fresh(p1, false).residuals);
+  const std::vector<double> p2_free = objective->FreeValues(p2);
+  std::copy(p2_free.begin(), p2_free.end(), free_values.begin());  // the block's own storage
+  const Values moved = EvaluateAt(&problem, true);  // must not reuse p1's
+  const Values expected = fresh(p2, true);
+  EXPECT_EQ(moved.residuals, expected.residuals);
+  EXPECT_EQ(moved.jacobian, expected.jacobian);
+  EXPECT_NE(moved.residuals, at_p1.residuals);
+  const Values again = EvaluateAt(&problem, true);  // p2's kept sums
+  EXPECT_EQ(again.residuals, expected.residuals);
+  EXPECT_EQ(again.jacobian, expected.jacobian);
+}
+
 TEST(CompressedBlockCost, ShortBlocksStayUncompressed) {
   // 336 rows in blocks of 50 leave a last block of 36; with blocks of 4 rows
   // (not more than k + 1 = 4 residuals) nothing is compressed.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include <Eigen/Core>
@@ -165,6 +166,13 @@ class BlockCost final : public ceres::CostFunction {
 
 // Rows [begin, begin + n) compressed to k + 1 residuals (see
 // compressed_block_cost.h), from normal equations summed without forming J.
+//
+// Ceres' trust-region loop evaluates the cost alone at a trial point and,
+// when the step is taken, the Jacobian at that same point. The sums are
+// nearly free once a row's |A·x|^P is known (its exp and log are most of
+// the work), so a cost-only call sums them all and keeps them, and the
+// Jacobian call at the same (bit for bit) parameters reuses them: one pass
+// over the rows per iteration instead of two, with the same result.
 class NormalEquationsBlockCost final : public ceres::CostFunction {
  public:
   NormalEquationsBlockCost(const ColumnSource& source,
@@ -179,16 +187,15 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const std::array<double, 3> p = parameters_.With(parameters[0]);
-    Columns* columns = ThreadColumns();
-    source_.Fill(begin_, begin_ + n_, false, columns);
-    const NormalEquations sums =
-        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y, n_,
-                                  p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
+    const NormalEquations sums = SumsAt(p);
+    const int k = static_cast<int>(parameters_.free.size());
+    // The compressed residuals with or without the Jacobian: a trial step's
+    // cost is then rounded as the cost at the same point with the Jacobian
+    // is, and Ceres' tolerance tests compare like with like.
     Eigen::Matrix3d jtj;
     jtj << sums.jtj[0], sums.jtj[1], sums.jtj[2], sums.jtj[1], sums.jtj[3], sums.jtj[4],
         sums.jtj[2], sums.jtj[4], sums.jtj[5];
     const Eigen::Vector3d jtr(sums.jtr[0], sums.jtr[1], sums.jtr[2]);
-    const int k = static_cast<int>(parameters_.free.size());
     Eigen::MatrixXd free_jtj(k, k);
     Eigen::VectorXd free_jtr(k);
     for (int i = 0; i < k; ++i) {
@@ -203,11 +210,30 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   }
 
  private:
+  // The block's normal equations at (A, B, P), from the last call's when
+  // they were at the same parameters.
+  NormalEquations SumsAt(const std::array<double, 3>& p) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (cached_ && p == cached_at_) return cached_sums_;
+    Columns* columns = ThreadColumns();
+    source_.Fill(begin_, begin_ + n_, false, columns);
+    cached_sums_ =
+        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y, n_,
+                                  p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
+    cached_at_ = p;
+    cached_ = true;
+    return cached_sums_;
+  }
+
   ColumnSource source_;
   std::shared_ptr<const std::vector<double>> sqrt_weights_;  // what source_ points at
   BlockParameters parameters_;
   int64_t begin_;
   int n_;
+  mutable std::mutex mutex_;  // Evaluate may be called from several threads
+  mutable bool cached_ = false;
+  mutable std::array<double, 3> cached_at_{};
+  mutable NormalEquations cached_sums_;
 };
 
 // Rows per chunk in the grid's passes: the chunk's columns stay in L1/L2.
