@@ -51,10 +51,10 @@ Status FirstCellError(const CsvScanner& scanner, const Field& field, const std::
   return status;
 }
 
-// Reads one data row: the value of name j goes to *out[j], or is only
-// checked when out[j] is null (a column not kept).
+// Reads one data row: the value of name j goes to the end of *out[j], or
+// is only checked when out[j] is null (a column not kept).
 Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
-               const std::vector<double*>& out) {
+               const std::vector<std::vector<double>*>& out) {
   const size_t n = names.size();
   bool last = false;
   Field field;
@@ -67,14 +67,14 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
     double value = 0.0;
     if (out[j] == nullptr ? scanner->TrySkipNumberCell(&last)
                           : scanner->TryNumberCell(&value, &last)) {
-      if (out[j] != nullptr) *out[j] = value;
+      if (out[j] != nullptr) out[j]->push_back(value);
       continue;
     }
     Status status = scanner->NextField(&field, &last);
     if (!status.ok()) return status;
     status = ParseNumber(*scanner, field, names[j], &value);
     if (!status.ok()) return j == 0 ? FirstCellError(*scanner, field, names[0], status) : status;
-    if (out[j] != nullptr) *out[j] = value;
+    if (out[j] != nullptr) out[j]->push_back(value);
   }
   if (!last) {  // the position is at the first cell too many
     return scanner->Error(scanner->column(), "expected " + std::to_string(n) +
@@ -88,6 +88,7 @@ Status ReadRow(CsvScanner* scanner, const std::vector<std::string>& names,
 struct Slice {
   Status status;
   int64_t rows = 0;
+  int64_t lines = 0;            // lines read (all of them when status is ok)
   bool has_content = false;     // a line that is not blank
   int64_t trailing_blank = -1;  // first line of the blank lines that end it
 };
@@ -103,17 +104,33 @@ void ReleaseRead(const TableLayout& layout, size_t pos, bool final, size_t* rele
   *released = pos;
 }
 
-// Reads the data rows of text[begin, end), whose first line is `line`, into
-// `columns` (one per name, null for a column not kept; the row of line L at
-// index L - layout.first_line).
+// Reads the data rows of text[begin, end), whose first line is `line`, onto
+// the ends of `columns` (one per name, null for a column not kept).
 Slice ReadSlice(std::string_view text, const std::string& source, size_t begin, size_t end,
-                int64_t line, const TableLayout& layout, const std::vector<double*>& columns) {
+                int64_t line, const TableLayout& layout,
+                const std::vector<std::vector<double>*>& columns) {
   Slice slice;
-  std::vector<double*> out(columns.size(), nullptr);
+  // The common row goes through CsvScanner::TryPlainRow into `row` (the
+  // cells of kept columns; a row it refuses is read cell by cell).
+  const bool try_plain = layout.delimiter != kBlankRuns;
+  std::vector<double> row(columns.size());
+  std::vector<double*> row_targets(columns.size(), nullptr);
+  std::vector<std::pair<const double*, std::vector<double>*>> moves;
+  for (size_t j = 0; j < columns.size(); ++j) {
+    if (columns[j] == nullptr) continue;
+    row_targets[j] = &row[j];
+    moves.emplace_back(&row[j], columns[j]);
+  }
   CsvScanner scanner(text, source, begin, end, line, layout.delimiter);
   size_t released = begin;
   while (!scanner.AtEnd()) {
     ReleaseRead(layout, scanner.position(), false, &released);
+    if (try_plain && slice.trailing_blank < 0 && scanner.TryPlainRow(row_targets)) {
+      for (const auto& [value, column] : moves) column->push_back(*value);
+      slice.has_content = true;
+      ++slice.rows;
+      continue;
+    }
     if (scanner.LineIsBlank()) {
       if (slice.trailing_blank < 0) slice.trailing_blank = scanner.line();
       scanner.NextLine();
@@ -124,14 +141,11 @@ Slice ReadSlice(std::string_view text, const std::string& source, size_t begin, 
       return slice;
     }
     slice.has_content = true;
-    const size_t row = static_cast<size_t>(scanner.line() - layout.first_line);
-    for (size_t j = 0; j < columns.size(); ++j) {
-      out[j] = columns[j] == nullptr ? nullptr : columns[j] + row;
-    }
-    slice.status = ReadRow(&scanner, layout.names, out);
+    slice.status = ReadRow(&scanner, layout.names, columns);
     if (!slice.status.ok()) return slice;
     ++slice.rows;
   }
+  slice.lines = scanner.line() - line;
   ReleaseRead(layout, end, true, &released);
   return slice;
 }
@@ -163,17 +177,37 @@ int64_t CountLineEnds(std::string_view text, size_t begin, size_t end) {
   return count;
 }
 
-// CountLineEnds over text[begin, end) in pieces, each handed to
-// layout.release once counted.
-int64_t CountAndRelease(std::string_view text, const TableLayout& layout, size_t begin,
-                        size_t end) {
-  int64_t count = 0;
-  for (size_t piece = begin; piece < end; piece += kReleaseBytes) {
-    const size_t piece_end = std::min(end, piece + kReleaseBytes);
-    count += CountLineEnds(text, piece, piece_end);
-    if (layout.release) layout.release(piece, piece_end);
+// Bytes of a slice whose line ends give its estimated rows.
+constexpr size_t kSampleBytes = size_t{64} << 10;
+
+// The rows text[begin, end) is likely to hold, from the line ends of its
+// first kSampleBytes, with an eighth to spare: the capacity to reserve for
+// its columns (more rows only cost a reallocation).
+size_t EstimateRows(std::string_view text, size_t begin, size_t end) {
+  const size_t sample = std::min(end - begin, kSampleBytes);
+  if (sample == 0) return 0;
+  const double lines = static_cast<double>(CountLineEnds(text, begin, begin + sample) + 1);
+  return static_cast<size_t>(static_cast<double>(end - begin) / static_cast<double>(sample) *
+                             lines * 1.125) + 16;
+}
+
+// `count` empty columns with room for `rows` each.
+std::vector<std::vector<double>> ReservedColumns(size_t count, size_t rows) {
+  std::vector<std::vector<double>> columns;
+  for (size_t k = 0; k < count; ++k) columns.push_back(ReservedColumn(rows));
+  return columns;
+}
+
+// The entries of `columns` for the names `keep` marks (every name when
+// `keep` is empty), in order; null for the others.
+std::vector<std::vector<double>*> ColumnTargets(const std::vector<bool>& keep, size_t names,
+                                                std::vector<std::vector<double>>* columns) {
+  std::vector<std::vector<double>*> targets(names, nullptr);
+  size_t k = 0;
+  for (size_t j = 0; j < names; ++j) {
+    if (keep.empty() || keep[j]) targets[j] = &(*columns)[k++];
   }
-  return count;
+  return targets;
 }
 
 // Below this many bytes of data a single thread reads faster than two.
@@ -251,41 +285,54 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
     cuts.push_back(newline == std::string::npos ? text.size() : std::max(cuts.back(), newline + 1));
   }
   cuts.push_back(text.size());
-  // Each slice's line ends, counted in parallel, give its first line and
-  // the rows the columns can need (every line; blank ones only at the end).
-  std::vector<int64_t> line_ends(static_cast<size_t>(threads));
-  ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
-    line_ends[static_cast<size_t>(t)] = CountAndRelease(text, layout, cuts[t], cuts[t + 1]);
-  });
-  std::vector<int64_t> first_lines = {layout.first_line};
-  for (int t = 1; t <= threads; ++t) first_lines.push_back(first_lines.back() + line_ends[t - 1]);
-  const size_t capacity = static_cast<size_t>(first_lines.back() - layout.first_line) + 1;
-  std::vector<std::vector<double>> kept;
-  std::vector<double*> targets(n, nullptr);
-  for (size_t j = 0; j < n; ++j) {
-    if (!layout.keep.empty() && !layout.keep[j]) continue;
-    kept.push_back(ZeroColumn(capacity));
-    targets[j] = kept.back().data();
-  }
+  // Slice 0 reads into the result, whose columns have room for every row;
+  // the others into their own, appended once all are read. A slice's first
+  // line, known only then, is taken as 0 meanwhile: a slice that failed is
+  // read again from its true first line for the message.
+  const size_t kept_count = layout.keep.empty()
+                                ? n
+                                : static_cast<size_t>(
+                                      std::count(layout.keep.begin(), layout.keep.end(), true));
+  std::vector<std::vector<std::vector<double>>> parts(static_cast<size_t>(threads));
   std::vector<Slice> slices(static_cast<size_t>(threads));
   ParallelFor(threads, threads, [&](int t, int64_t, int64_t) {
-    slices[static_cast<size_t>(t)] =
-        ReadSlice(text, source, cuts[t], cuts[t + 1], first_lines[t], layout, targets);
+    const size_t s = static_cast<size_t>(t);
+    parts[s] = ReservedColumns(
+        kept_count, EstimateRows(text, cuts[s], t == 0 ? text.size() : cuts[s + 1]));
+    slices[s] = ReadSlice(text, source, cuts[s], cuts[s + 1], t == 0 ? layout.first_line : 0,
+                          layout, ColumnTargets(layout.keep, n, &parts[s]));
   });
   int64_t pending_blank = -1;
   int64_t rows = 0;
-  for (const Slice& slice : slices) {
+  int64_t line = layout.first_line;
+  for (size_t s = 0; s < slices.size(); ++s) {
+    Slice slice = std::move(slices[s]);
+    if (s > 0 && !slice.status.ok()) {
+      std::vector<std::vector<double>> scratch(kept_count);
+      slice = ReadSlice(text, source, cuts[s], cuts[s + 1], line, layout,
+                        ColumnTargets(layout.keep, n, &scratch));
+    } else if (s > 0 && slice.trailing_blank >= 0) {
+      slice.trailing_blank += line;
+    }
     if (pending_blank >= 0 && slice.has_content) return BlankLineError(source, pending_blank);
     if (!slice.status.ok()) return slice.status;
     if (slice.has_content || pending_blank < 0) pending_blank = slice.trailing_blank;
     rows += slice.rows;
+    line += slice.lines;
   }
   if (rows == 0) {
     return LocatedError(source, layout.first_line, 1, "no data rows after " + layout.before_data);
   }
-  // Rows fill the columns from the top: only blank lines at the end of the
-  // file are left over.
-  for (std::vector<double>& column : kept) column.resize(static_cast<size_t>(rows));
+  std::vector<std::vector<double>>& kept = parts[0];
+  ParallelFor(threads, static_cast<int64_t>(kept_count), [&](int, int64_t begin, int64_t end) {
+    for (int64_t k = begin; k < end; ++k) {
+      std::vector<double>& column = kept[static_cast<size_t>(k)];
+      for (size_t s = 1; s < parts.size(); ++s) {
+        const std::vector<double>& part = parts[s][static_cast<size_t>(k)];
+        column.insert(column.end(), part.begin(), part.end());
+      }
+    }
+  });
   *columns = std::move(kept);
   return Status::Ok();
 }

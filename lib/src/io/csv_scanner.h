@@ -125,21 +125,39 @@ class CsvScanner {
   /// double's range has).
   bool TrySkipNumberCell(bool* last) {
     const size_t p = SkipPad(pos_);
-    const char* begin = text_.data() + p;
-    const char* end = text_.data() + end_;
-    const char* stop = DecimalEnd(begin, end);
-    if (stop == nullptr) {  // an exponent, no digits, or a long number
-      stop = PlainNumberEnd(begin, end);
-      if (stop == begin) return false;
-      double ignored = 0.0;
-      if (MayOverflow(begin, stop) && ConvertPlainNumber(begin, stop, &ignored) != NumberError::kNone) {
-        return false;
-      }
-    }
+    const char* stop = SkipPlainNumberPrefix(text_.data() + p, text_.data() + end_);
+    if (stop == nullptr) return false;
     const size_t q = static_cast<size_t>(stop - text_.data());
     if (!EndsCell(q)) return false;
     pos_ = q;
     EndField(last);
+    return true;
+  }
+
+  /// The common data row in one pass, for a single-byte delimiter: one
+  /// cell per entry of `values`, each a plain number with nothing around it
+  /// (no padding, no quotes) that TryNumberCell accepts (its value then goes
+  /// to *values[j]) or, where values[j] is null, TrySkipNumberCell does;
+  /// then the line's end. Moves to the next line and returns true; returns
+  /// false without moving for anything else (the caller then reads the row
+  /// cell by cell, which names what is wrong). Whatever it accepts, the cell
+  /// by cell reading accepts with the same values.
+  bool TryPlainRow(const std::vector<double*>& values) {
+    const char* const text = text_.data();
+    const char* const end = text + end_;
+    const char* p = text + pos_;
+    const size_t n = values.size();
+    for (size_t j = 0;; ++j) {
+      p = values[j] == nullptr ? SkipPlainNumberPrefix(p, end)
+                               : ReadPlainNumberPrefix(p, end, values[j]);
+      if (p == nullptr) return false;
+      if (j + 1 == n) break;
+      if (p == end || *p != delimiter_) return false;
+      ++p;
+    }
+    if (p != end && !IsLineEnd(*p)) return false;
+    pos_ = static_cast<size_t>(p - text);
+    NextLine();
     return true;
   }
 
@@ -158,6 +176,21 @@ class CsvScanner {
 
  private:
   int64_t Column(size_t pos) const { return static_cast<int64_t>(pos - line_begin_) + 1; }
+  // The end of the plain number at `begin` when it fits a double (as
+  // ReadPlainNumberPrefix accepts it), without converting it unless it
+  // could overflow; null for anything else.
+  static const char* SkipPlainNumberPrefix(const char* begin, const char* end) {
+    const char* stop = DecimalEnd(begin, end);
+    if (stop != nullptr) return stop;
+    // an exponent, no digits, or a long number
+    stop = PlainNumberEnd(begin, end);
+    if (stop == begin) return nullptr;
+    double ignored = 0.0;
+    if (MayOverflow(begin, stop) && ConvertPlainNumber(begin, stop, &ignored) != NumberError::kNone) {
+      return nullptr;
+    }
+    return stop;
+  }
   // The end of the common plain number at `begin`, [+-]digits[.digits]
   // with at least one digit, shorter than 300 bytes and not followed by an
   // exponent (so that it fits a double); null for anything else.

@@ -10,18 +10,18 @@
 
 namespace tirefit {
 
-/// `rows` zeros in a vector whose buffer the kernel is asked to back with
-/// transparent huge pages (madvise MADV_HUGEPAGE, before the first touch):
-/// a 10 MB column then costs a handful of page faults, not 2 500. Where
-/// huge pages are off, an ordinary vector.
-inline std::vector<double> ZeroColumn(size_t rows) {
+/// An empty vector with room for `capacity` values, whose buffer the kernel
+/// is asked to back with transparent huge pages (madvise MADV_HUGEPAGE,
+/// before the first touch): a 10 MB column then costs a handful of page
+/// faults, not 2 500. Where huge pages are off, an ordinary vector. Values
+/// are appended (push_back), so nothing is written twice.
+inline std::vector<double> ReservedColumn(size_t capacity) {
   std::vector<double> column;
-  column.reserve(rows);
+  column.reserve(capacity);
   const uintptr_t page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
   const uintptr_t begin = (reinterpret_cast<uintptr_t>(column.data()) + page - 1) / page * page;
-  const uintptr_t end = reinterpret_cast<uintptr_t>(column.data() + rows) / page * page;
+  const uintptr_t end = reinterpret_cast<uintptr_t>(column.data() + capacity) / page * page;
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-  column.resize(rows);
   return column;
 }
 
