@@ -82,7 +82,7 @@ Status ParseCsvTable(std::string_view text, const std::string& source, const Csv
   layout.begin = header.position();
   layout.first_line = header.line();
   layout.keep = KeepMask(layout.names, reading.columns);
-  layout.release = reading.release;
+  layout.file = reading.file;
   std::vector<std::vector<double>> columns;
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
@@ -105,7 +105,7 @@ Status ReadCsv(const std::string& path, Dataset* dataset, const CsvOptions& opti
   Status status = file.Open(path);
   if (!status.ok()) return status;
   TableReading reading;
-  reading.release = [&file](size_t begin, size_t end) { file.Release(begin, end); };
+  reading.file = &file;
   return ParseCsvTable(file.text(), path, options, reading, dataset);
 }
 

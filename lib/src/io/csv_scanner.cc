@@ -93,15 +93,65 @@ struct Slice {
   int64_t trailing_blank = -1;  // first line of the blank lines that end it
 };
 
-// Text read before it is handed to TableLayout::release, in bytes.
+// Text read through before its pages are let go, in bytes.
 constexpr size_t kReleaseBytes = size_t{8} << 20;
 
-// Hands text[*released, pos) to `release` once it is kReleaseBytes long
+// Lets the pages of text[*released, pos) go once it is kReleaseBytes long
 // (or `final`), and moves *released to pos.
 void ReleaseRead(const TableLayout& layout, size_t pos, bool final, size_t* released) {
-  if (!layout.release || pos <= *released || (!final && pos - *released < kReleaseBytes)) return;
-  layout.release(*released, pos);
+  if (layout.file == nullptr || pos <= *released || (!final && pos - *released < kReleaseBytes)) {
+    return;
+  }
+  layout.file->Release(*released, pos);
   *released = pos;
+}
+
+// Where a slice's rows go: `columns` (one per name, null for a column not
+// kept), and `row`, which CsvScanner::TryPlainRow fills first.
+struct RowSink {
+  explicit RowSink(const std::vector<std::vector<double>*>& targets)
+      : columns(targets), row(targets.size()), row_targets(targets.size(), nullptr) {
+    for (size_t j = 0; j < columns.size(); ++j) {
+      if (columns[j] == nullptr) continue;
+      row_targets[j] = &row[j];
+      moves.emplace_back(&row[j], columns[j]);
+    }
+  }
+  const std::vector<std::vector<double>*>& columns;
+  std::vector<double> row;
+  std::vector<double*> row_targets;                                        // into `row`
+  std::vector<std::pair<const double*, std::vector<double>*>> moves;  // row -> columns
+};
+
+// Reads the rows from the scanner's position to its end onto `sink`,
+// counting them in `slice`; false at the first error (slice->status). When
+// `released` is not null, the text read is let go as it goes.
+bool ReadRows(CsvScanner* scanner, const TableLayout& layout, RowSink* sink, Slice* slice,
+              size_t* released) {
+  const bool try_plain = layout.delimiter != kBlankRuns;
+  while (!scanner->AtEnd()) {
+    if (released != nullptr) ReleaseRead(layout, scanner->position(), false, released);
+    if (try_plain && slice->trailing_blank < 0 && scanner->TryPlainRow(sink->row_targets)) {
+      for (const auto& [value, column] : sink->moves) column->push_back(*value);
+      slice->has_content = true;
+      ++slice->rows;
+      continue;
+    }
+    if (scanner->LineIsBlank()) {
+      if (slice->trailing_blank < 0) slice->trailing_blank = scanner->line();
+      scanner->NextLine();
+      continue;
+    }
+    if (slice->trailing_blank >= 0) {
+      slice->status = BlankLineError(scanner->source(), slice->trailing_blank);
+      return false;
+    }
+    slice->has_content = true;
+    slice->status = ReadRow(scanner, layout.names, sink->columns);
+    if (!slice->status.ok()) return false;
+    ++slice->rows;
+  }
+  return true;
 }
 
 // Reads the data rows of text[begin, end), whose first line is `line`, onto
@@ -110,43 +160,51 @@ Slice ReadSlice(std::string_view text, const std::string& source, size_t begin, 
                 int64_t line, const TableLayout& layout,
                 const std::vector<std::vector<double>*>& columns) {
   Slice slice;
-  // The common row goes through CsvScanner::TryPlainRow into `row` (the
-  // cells of kept columns; a row it refuses is read cell by cell).
-  const bool try_plain = layout.delimiter != kBlankRuns;
-  std::vector<double> row(columns.size());
-  std::vector<double*> row_targets(columns.size(), nullptr);
-  std::vector<std::pair<const double*, std::vector<double>*>> moves;
-  for (size_t j = 0; j < columns.size(); ++j) {
-    if (columns[j] == nullptr) continue;
-    row_targets[j] = &row[j];
-    moves.emplace_back(&row[j], columns[j]);
-  }
+  RowSink sink(columns);
   CsvScanner scanner(text, source, begin, end, line, layout.delimiter);
   size_t released = begin;
-  while (!scanner.AtEnd()) {
-    ReleaseRead(layout, scanner.position(), false, &released);
-    if (try_plain && slice.trailing_blank < 0 && scanner.TryPlainRow(row_targets)) {
-      for (const auto& [value, column] : moves) column->push_back(*value);
-      slice.has_content = true;
-      ++slice.rows;
-      continue;
-    }
-    if (scanner.LineIsBlank()) {
-      if (slice.trailing_blank < 0) slice.trailing_blank = scanner.line();
-      scanner.NextLine();
-      continue;
-    }
-    if (slice.trailing_blank >= 0) {
-      slice.status = BlankLineError(source, slice.trailing_blank);
-      return slice;
-    }
-    slice.has_content = true;
-    slice.status = ReadRow(&scanner, layout.names, columns);
-    if (!slice.status.ok()) return slice;
-    ++slice.rows;
-  }
+  if (!ReadRows(&scanner, layout, &sink, &slice, &released)) return slice;
   slice.lines = scanner.line() - line;
   ReleaseRead(layout, end, true, &released);
+  return slice;
+}
+
+// Bytes of the file a slice reads at a time (a longer line grows them).
+constexpr size_t kChunkBytes = size_t{256} << 10;
+
+// ReadSlice over the same bytes, read from `file` a chunk of whole lines
+// at a time into a buffer that stays in cache, not from its mapping.
+Slice ReadSliceFromFile(const FileText& file, const std::string& source, size_t begin, size_t end,
+                        int64_t line, const TableLayout& layout,
+                        const std::vector<std::vector<double>*>& columns) {
+  Slice slice;
+  RowSink sink(columns);
+  std::string buffer(std::min(kChunkBytes, end - begin), '\0');
+  size_t offset = begin;  // of buffer[0] in the file
+  size_t filled = 0;
+  int64_t next_line = line;
+  while (offset + filled < end) {
+    const size_t wanted = std::min(buffer.size() - filled, end - offset - filled);
+    file.Copy(offset + filled, wanted, &buffer[filled]);
+    filled += wanted;
+    size_t lines_end = filled;  // after the buffer's last line feed, or the slice's end
+    if (offset + filled < end) {
+      const size_t feed = std::string_view(buffer.data(), filled).rfind('\n');
+      if (feed == std::string_view::npos) {
+        buffer.resize(2 * buffer.size());
+        continue;
+      }
+      lines_end = feed + 1;
+    }
+    CsvScanner scanner(std::string_view(buffer.data(), lines_end), source, 0, lines_end, next_line,
+                       layout.delimiter);
+    if (!ReadRows(&scanner, layout, &sink, &slice, nullptr)) return slice;
+    next_line = scanner.line();
+    std::memmove(&buffer[0], &buffer[lines_end], filled - lines_end);  // the partial line
+    offset += lines_end;
+    filled -= lines_end;
+  }
+  slice.lines = next_line - line;
   return slice;
 }
 
@@ -177,18 +235,25 @@ int64_t CountLineEnds(std::string_view text, size_t begin, size_t end) {
   return count;
 }
 
-// Bytes of a slice whose line ends give its estimated rows.
-constexpr size_t kSampleBytes = size_t{64} << 10;
+// The line ends of this many pieces of kSampleBytes, spread over a slice,
+// give its estimated rows.
+constexpr size_t kSamples = 4;
+constexpr size_t kSampleBytes = size_t{16} << 10;
 
-// The rows text[begin, end) is likely to hold, from the line ends of its
-// first kSampleBytes, with an eighth to spare: the capacity to reserve for
-// its columns (more rows only cost a reallocation).
+// The rows text[begin, end) is likely to hold, at the density of the piece
+// of it sampled with the most line ends, with an eighth to spare: the
+// capacity to reserve for its columns (more rows only cost a reallocation).
 size_t EstimateRows(std::string_view text, size_t begin, size_t end) {
-  const size_t sample = std::min(end - begin, kSampleBytes);
+  const size_t bytes = end - begin;
+  const size_t sample = std::min(bytes, kSampleBytes);
   if (sample == 0) return 0;
-  const double lines = static_cast<double>(CountLineEnds(text, begin, begin + sample) + 1);
-  return static_cast<size_t>(static_cast<double>(end - begin) / static_cast<double>(sample) *
-                             lines * 1.125) + 16;
+  int64_t most = 0;
+  for (size_t k = 0; k < kSamples; ++k) {
+    const size_t piece = begin + (bytes - sample) * k / (kSamples - 1);
+    most = std::max(most, CountLineEnds(text, piece, piece + sample));
+  }
+  return static_cast<size_t>(static_cast<double>(bytes) / static_cast<double>(sample) *
+                             static_cast<double>(most + 1) * 1.125) + 16;
 }
 
 // `count` empty columns with room for `rows` each.
@@ -288,7 +353,8 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
   // Slice 0 reads into the result, whose columns have room for every row;
   // the others into their own, appended once all are read. A slice's first
   // line, known only then, is taken as 0 meanwhile: a slice that failed is
-  // read again from its true first line for the message.
+  // read again from the text, from its true first line, for the message.
+  const bool from_file = layout.file != nullptr && layout.file->mapped();
   const size_t kept_count = layout.keep.empty()
                                 ? n
                                 : static_cast<size_t>(
@@ -299,15 +365,18 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
     const size_t s = static_cast<size_t>(t);
     parts[s] = ReservedColumns(
         kept_count, EstimateRows(text, cuts[s], t == 0 ? text.size() : cuts[s + 1]));
-    slices[s] = ReadSlice(text, source, cuts[s], cuts[s + 1], t == 0 ? layout.first_line : 0,
-                          layout, ColumnTargets(layout.keep, n, &parts[s]));
+    const int64_t line = t == 0 ? layout.first_line : 0;
+    const std::vector<std::vector<double>*> targets = ColumnTargets(layout.keep, n, &parts[s]);
+    slices[s] = from_file ? ReadSliceFromFile(*layout.file, source, cuts[s], cuts[s + 1], line,
+                                              layout, targets)
+                          : ReadSlice(text, source, cuts[s], cuts[s + 1], line, layout, targets);
   });
   int64_t pending_blank = -1;
   int64_t rows = 0;
   int64_t line = layout.first_line;
   for (size_t s = 0; s < slices.size(); ++s) {
     Slice slice = std::move(slices[s]);
-    if (s > 0 && !slice.status.ok()) {
+    if (!slice.status.ok()) {
       std::vector<std::vector<double>> scratch(kept_count);
       slice = ReadSlice(text, source, cuts[s], cuts[s + 1], line, layout,
                         ColumnTargets(layout.keep, n, &scratch));

@@ -5,11 +5,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "io/file_text.h"
 #include "tirefit/status.h"
 #include "util/numbers.h"
 
@@ -311,10 +311,10 @@ struct TableLayout {
   /// Per name, whether its values are kept (empty: every column). The
   /// cells of a column not kept are checked as strictly, not stored.
   std::vector<bool> keep;
-  /// Called with byte ranges [begin, end) of the text that were read and
-  /// will not be read again (the reader may let their pages go); may be
-  /// empty.
-  std::function<void(size_t, size_t)> release;
+  /// The file the text is of, or null for text in memory. A mapped file's
+  /// rows are read from the file in chunks (FileText::Copy), and any pages
+  /// of the mapping read through are let go (FileText::Release).
+  const FileText* file = nullptr;
 };
 
 /// The `keep` mask of `names` for the names in `columns` (a name not among

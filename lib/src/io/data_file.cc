@@ -1,6 +1,5 @@
 #include "tirefit/io/data_file.h"
 
-#include <functional>
 #include <string_view>
 
 #include "io/file_text.h"
@@ -80,10 +79,9 @@ Status ReadMatDataFile(const std::string& path, const DataFileOptions& options, 
   return Status::Ok();
 }
 
-// ParseDataFile over `text`, `release` as TableReading's.
+// ParseDataFile over `text`, `file` as TableReading's.
 Status ParseDataText(std::string_view text, const std::string& source,
-                     const DataFileOptions& options,
-                     const std::function<void(size_t, size_t)>& release, Dataset* dataset) {
+                     const DataFileOptions& options, const FileText* file, Dataset* dataset) {
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidInput(error);
   if (options.format == DataFormat::kMat ||
@@ -93,7 +91,7 @@ Status ParseDataText(std::string_view text, const std::string& source,
   }
   TableReading reading;
   reading.columns = KeptColumns(options);
-  reading.release = release;
+  reading.file = file;
   Dataset result;
   Status status = IsTtc(text, source, options.format)
                       ? ParseTtcTable(text, source, reading, &result)
@@ -131,7 +129,7 @@ bool DataFileOptions::IsValid(std::string* error) const { return csv.IsValid(err
 
 Status ParseDataFile(const std::string& text, const std::string& source,
                      const DataFileOptions& options, Dataset* dataset) {
-  return ParseDataText(text, source, options, {}, dataset);
+  return ParseDataText(text, source, options, nullptr, dataset);
 }
 
 Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset) {
@@ -140,8 +138,8 @@ Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dat
   FileText file;
   Status status = file.Open(standard_input ? "/dev/stdin" : path);
   if (!status.ok()) return status;
-  return ParseDataText(file.text(), standard_input ? kStandardInputName : path, options,
-                       [&file](size_t begin, size_t end) { file.Release(begin, end); }, dataset);
+  return ParseDataText(file.text(), standard_input ? kStandardInputName : path, options, &file,
+                       dataset);
 }
 
 }  // namespace tirefit

@@ -22,7 +22,9 @@ constexpr off_t kMinMappedBytes = off_t{1} << 20;
 }  // namespace
 
 FileText::~FileText() {
-  if (map_ != nullptr) munmap(map_, map_size_);
+  if (map_ == nullptr) return;
+  munmap(map_, map_size_);
+  close(fd_);
 }
 
 Status FileText::Open(const std::string& path) {
@@ -32,17 +34,28 @@ Status FileText::Open(const std::string& path) {
                        info.st_size >= kMinMappedBytes;
   void* map = regular ? mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0)
                       : MAP_FAILED;
-  if (fd >= 0) close(fd);
   if (map == MAP_FAILED) {  // small, not a regular file, or empty: read it whole
+    if (fd >= 0) close(fd);
     Status status = ReadFileToString(path, &read_);
     text_ = read_;
     return status;
   }
+  fd_ = fd;
   map_ = map;
   map_size_ = static_cast<size_t>(info.st_size);
   madvise(map_, map_size_, MADV_SEQUENTIAL);
   text_ = std::string_view(static_cast<const char*>(map_), map_size_);
   return Status::Ok();
+}
+
+void FileText::Copy(size_t offset, size_t size, char* out) const {
+  size_t done = 0;
+  while (map_ != nullptr && done < size) {
+    const ssize_t got = pread(fd_, out + done, size - done, static_cast<off_t>(offset + done));
+    if (got <= 0) break;
+    done += static_cast<size_t>(got);
+  }
+  if (done < size) std::memcpy(out + done, text_.data() + offset + done, size - done);
 }
 
 void FileText::Release(size_t begin, size_t end) const {

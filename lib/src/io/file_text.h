@@ -26,12 +26,23 @@ class FileText {
 
   std::string_view text() const { return text_; }
 
+  /// Whether text() is the file mapped (else it was read into memory).
+  bool mapped() const { return map_ != nullptr; }
+
+  /// Copies text()[offset, offset + size) to `out` by reading the file
+  /// (pread), not its mapping: no page of the mapping is touched (mapping
+  /// pages is the dearest part of reading a mapped file: 24 ms for 39 MB on
+  /// the AMD VM, against 7 ms to read it 256 kB at a time). Bytes the read
+  /// does not give are copied from the mapping.
+  void Copy(size_t offset, size_t size, char* out) const;
+
   /// Lets the pages that lie wholly inside text()[begin, end) go from the
   /// process's memory (a mapped file: they are read again from the page
   /// cache if touched); nothing for text read into memory.
   void Release(size_t begin, size_t end) const;
 
  private:
+  int fd_ = -1;  // open while the file is mapped, for Copy
   void* map_ = nullptr;
   size_t map_size_ = 0;
   std::string read_;

@@ -2,11 +2,11 @@
 #define TIREFIT_SRC_IO_TABLE_READERS_H_
 
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "io/file_text.h"
 #include "tirefit/io/csv.h"
 #include "tirefit/io/dataset.h"
 #include "tirefit/status.h"
@@ -17,8 +17,8 @@ namespace tirefit {
 struct TableReading {
   /// The columns to keep (DataFileOptions::columns); empty: every column.
   std::vector<std::string> columns;
-  /// As TableLayout::release: text that was read and will not be again.
-  std::function<void(size_t, size_t)> release;
+  /// As TableLayout::file: the file the text is of, null for text in memory.
+  const FileText* file = nullptr;
 };
 
 /// ParseCsv with `reading`.

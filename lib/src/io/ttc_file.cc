@@ -112,7 +112,7 @@ Status ParseTtcTable(std::string_view text, const std::string& source, const Tab
   layout.names = names.texts;
   layout.before_data = "the units line";
   layout.keep = KeepMask(layout.names, reading.columns);
-  layout.release = reading.release;
+  layout.file = reading.file;
   std::vector<std::vector<double>> columns;
   status = ReadTableRows(text, source, layout, &columns);
   if (!status.ok()) return status;
@@ -140,7 +140,7 @@ Status ReadTtc(const std::string& path, Dataset* dataset) {
   Status status = file.Open(path);
   if (!status.ok()) return status;
   TableReading reading;
-  reading.release = [&file](size_t begin, size_t end) { file.Release(begin, end); };
+  reading.file = &file;
   return ParseTtcTable(file.text(), path, reading, dataset);
 }
 
