@@ -28,6 +28,7 @@
 
 #include "tirefit/io/dataset.h"
 #include "tirefit/status.h"
+#include "util/numbers.h"
 
 namespace tirefit {
 namespace {
@@ -563,6 +564,131 @@ TEST(CsvCommentTest, NamesThatLookLikeCommentsOrDelimitersReadBack) {
     ASSERT_TRUE(status.ok()) << status.message();
     EXPECT_EQ(again.column_names(), dataset.column_names());
   }
+}
+
+}  // namespace
+}  // namespace tirefit
+
+// ------------------------------------- the one-pass row reader and the file
+//
+// A row of plain numbers with nothing around them is read in one pass
+// (CsvScanner::TryPlainRow); anything else in a row sends that row to the
+// cell by cell reading, which must give the values and messages it always
+// gave. A file of 1 MiB or more is read in parallel slices, each from the
+// file 256 kB of whole lines at a time (FileText::Copy), not from the text
+// in memory: the same rows and the same messages as ParseCsv on its text.
+
+namespace tirefit {
+namespace {
+
+// ReadCsv of `text` written to a file, which must give what ParseCsv of the
+// same text gives (status and values); the file's status is returned.
+Status ReadAsFileAndText(const std::string& text, Dataset* dataset) {
+  const std::string path = MakeTempDir() + "/t.csv";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+  }
+  const Status status = ReadCsv(path, dataset);
+  Dataset from_text;
+  const Status text_status = ParseCsv(text, path, &from_text);
+  EXPECT_EQ(status.message(), text_status.message());
+  if (status.ok() && text_status.ok()) {
+    EXPECT_EQ(dataset->column_names(), from_text.column_names());
+    for (int j = 0; j < dataset->num_columns() && j < from_text.num_columns(); ++j) {
+      EXPECT_TRUE(dataset->column(j) == from_text.column(j)) << "column " << j;
+    }
+  }
+  std::remove(path.c_str());
+  return status;
+}
+
+TEST(CsvRowReaderTest, RowsThatLeaveTheOnePassReaderReadAsBefore) {
+  // Each row after the first has one thing the one-pass reader refuses
+  // (padding, quotes, '+' signs, an exponent, a CRLF, an underflow, a
+  // 300-digit number), some after cells it already read; the last line has
+  // no line end. Values by hand (1e-400 underflows to 0; "1" and 299 zeros
+  // is 10^299, the double nearest it is the literal 1e299's).
+  const std::string text = "x,y,z\n1,2,3\n 4,5,6\n7, 8 ,9\n\"10\",11,12\n+13,+.5,14e1\n"
+                           "15,16,17\r\n18,19,1e-400\n20,21,1" + std::string(299, '0') +
+                           "\n-22,-.25,23.";
+  const Dataset d = ParseOk(text);
+  ASSERT_EQ(d.num_rows(), 9);
+  EXPECT_EQ(d.column(0), (std::vector<double>{1, 4, 7, 10, 13, 15, 18, 20, -22}));
+  EXPECT_EQ(d.column(1), (std::vector<double>{2, 5, 8, 11, 0.5, 16, 19, 21, -0.25}));
+  EXPECT_EQ(d.column(2), (std::vector<double>{3, 6, 9, 12, 140, 17, 0, 1e299, 23}));
+}
+
+TEST(CsvRowReaderTest, ARowRefusedAfterItsFirstCellsNamesTheCellAsBefore) {
+  // Columns by hand: "4,5," is 4 bytes; "4,5" ends at column 4; the cell
+  // too many starts after "1,2,3,", at column 7.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"4,5,1e400\n", "t.csv:3:5: column 'z': number out of the range of a double: '1e400'"},
+      {"4,5,6x\n", "t.csv:3:5: column 'z': not a plain decimal number: '6x'"},
+      {"4,5\n", "t.csv:3:4: expected 3 cells, found 2 (ragged or truncated row)"},
+      {"1,2,3,4\n", "t.csv:3:7: expected 3 cells, found more (ragged row)"},
+      {"4,inf,6\n", "t.csv:3:3: column 'y': not a plain decimal number: 'inf'"},
+      {"4,5,\"6\"x\n", "t.csv:3:8: text after a closing quote"},
+  };
+  for (const auto& [row, message] : cases) {
+    Dataset d;
+    const Status status = ParseCsv("x,y,z\n1,2,3\n" + row, "t.csv", &d);
+    EXPECT_EQ(status.message(), message) << row;
+  }
+}
+
+// Rows "i,i/4,-i" from 0 to rows - 1, at least 1 MiB for 60 000 rows.
+std::string CountingRows(int rows, const char* line_end = "\n") {
+  std::string text = "a,b,c" + std::string(line_end);
+  for (int i = 0; i < rows; ++i) {
+    text += std::to_string(i) + "," + FormatShortest(i / 4.0) + "," + std::to_string(-i) + line_end;
+  }
+  return text;
+}
+
+TEST(CsvFileReaderTest, AFileReadInChunksKeepsEveryRow) {
+  // CRLF line ends, and one line of 300 001 bytes (longer than a chunk):
+  // its cell b is 0.000...1 with 300 000 zeros, which underflows to 0.
+  const int rows = 120000;
+  std::string text = CountingRows(rows, "\r\n");
+  const std::string row = "\r\n70000,17500,-70000\r\n";
+  const size_t at = text.find(row);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, row.size(), "\r\n70000,0." + std::string(299999, '0') + "1,-70000\r\n");
+  Dataset d;
+  const Status status = ReadAsFileAndText(text, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(d.num_rows(), rows);
+  for (int i = 0; i < rows; ++i) {
+    const size_t r = static_cast<size_t>(i);
+    ASSERT_EQ(d.column(0)[r], i);
+    ASSERT_EQ(d.column(1)[r], i == 70000 ? 0.0 : i / 4.0) << "row " << i;
+    ASSERT_EQ(d.column(2)[r], -i);
+  }
+}
+
+TEST(CsvFileReaderTest, ErrorsLateInAFileNameTheirLineAsInTheText) {
+  // Row i is line i + 2. Messages by hand: row 100 000's cell b starts
+  // after "100000," (column 8); a blank line 100 002 (before row 100 000)
+  // is refused where it is.
+  const std::string text = CountingRows(120000);
+  const std::string row = "\n100000,25000,-100000\n";
+  const size_t at = text.find(row);
+  ASSERT_NE(at, std::string::npos);
+  std::string bad_cell = text;
+  bad_cell.replace(at, row.size(), "\n100000,25 000,-100000\n");
+  std::string blank_line = text;
+  blank_line.insert(at + 1, "\n");
+  Dataset d;
+  Status status = ReadAsFileAndText(bad_cell, &d);
+  EXPECT_THAT(status.message(),
+              HasSubstr(":100002:8: column 'b': not a plain decimal number: '25 000'"));
+  status = ReadAsFileAndText(blank_line, &d);
+  EXPECT_THAT(status.message(), HasSubstr(":100002:1: blank line between data rows"));
+  // Blank lines at the end are no error, in a file as in text.
+  status = ReadAsFileAndText(text + "\n \n\n", &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(d.num_rows(), 120000);
 }
 
 }  // namespace
