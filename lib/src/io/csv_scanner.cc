@@ -106,21 +106,53 @@ void ReleaseRead(const TableLayout& layout, size_t pos, bool final, size_t* rele
   *released = pos;
 }
 
+// Rows CsvScanner::TryPlainRow reads into RowSink's block before they are
+// appended to the columns: the block stays in cache, and the columns are
+// written a run of values at a time rather than one value of each at a time
+// (the stores of a row's values to as many columns were a third of a read).
+constexpr size_t kBlockRows = 512;
+
 // Where a slice's rows go: `columns` (one per name, null for a column not
-// kept), and `row`, which CsvScanner::TryPlainRow fills first.
-struct RowSink {
-  explicit RowSink(const std::vector<std::vector<double>*>& targets)
-      : columns(targets), row(targets.size()), row_targets(targets.size(), nullptr) {
+// kept), through a block of kBlockRows rows for the plain rows.
+class RowSink {
+ public:
+  explicit RowSink(const std::vector<std::vector<double>*>& columns)
+      : columns_(columns), targets_(columns.size(), nullptr) {
     for (size_t j = 0; j < columns.size(); ++j) {
-      if (columns[j] == nullptr) continue;
-      row_targets[j] = &row[j];
-      moves.emplace_back(&row[j], columns[j]);
+      if (columns[j] != nullptr) kept_.push_back(j);
     }
+    block_.resize(kept_.size() * kBlockRows);
+    Reset();
   }
-  const std::vector<std::vector<double>*>& columns;
-  std::vector<double> row;
-  std::vector<double*> row_targets;                                        // into `row`
-  std::vector<std::pair<const double*, std::vector<double>*>> moves;  // row -> columns
+  const std::vector<std::vector<double>*>& columns() const { return columns_; }
+  /// Per name, where TryPlainRow puts the next row's value (null: not kept).
+  const std::vector<double*>& targets() const { return targets_; }
+  /// Takes the row TryPlainRow just read into targets().
+  void Commit() {
+    for (size_t j : kept_) ++targets_[j];
+    if (++rows_ == kBlockRows) Flush();
+  }
+  /// Appends the block's rows to the columns (before a row read cell by
+  /// cell, and at the end).
+  void Flush() {
+    for (size_t k = 0; k < kept_.size(); ++k) {
+      const double* first = block_.data() + k * kBlockRows;
+      columns_[kept_[k]]->insert(columns_[kept_[k]]->end(), first, first + rows_);
+    }
+    Reset();
+  }
+
+ private:
+  void Reset() {
+    rows_ = 0;
+    for (size_t k = 0; k < kept_.size(); ++k) targets_[kept_[k]] = block_.data() + k * kBlockRows;
+  }
+
+  const std::vector<std::vector<double>*>& columns_;
+  std::vector<size_t> kept_;    // the names kept
+  std::vector<double> block_;   // kBlockRows values of each kept name
+  std::vector<double*> targets_;
+  size_t rows_ = 0;             // in the block
 };
 
 // Reads the rows from the scanner's position to its end onto `sink`,
@@ -131,8 +163,8 @@ bool ReadRows(CsvScanner* scanner, const TableLayout& layout, RowSink* sink, Sli
   const bool try_plain = layout.delimiter != kBlankRuns;
   while (!scanner->AtEnd()) {
     if (released != nullptr) ReleaseRead(layout, scanner->position(), false, released);
-    if (try_plain && slice->trailing_blank < 0 && scanner->TryPlainRow(sink->row_targets)) {
-      for (const auto& [value, column] : sink->moves) column->push_back(*value);
+    if (try_plain && slice->trailing_blank < 0 && scanner->TryPlainRow(sink->targets())) {
+      sink->Commit();
       slice->has_content = true;
       ++slice->rows;
       continue;
@@ -147,10 +179,12 @@ bool ReadRows(CsvScanner* scanner, const TableLayout& layout, RowSink* sink, Sli
       return false;
     }
     slice->has_content = true;
-    slice->status = ReadRow(scanner, layout.names, sink->columns);
+    sink->Flush();  // the rows before this one first
+    slice->status = ReadRow(scanner, layout.names, sink->columns());
     if (!slice->status.ok()) return false;
     ++slice->rows;
   }
+  sink->Flush();
   return true;
 }
 
