@@ -15,6 +15,8 @@
 
 #include "tirefit/io/mat_file.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -195,6 +197,17 @@ TEST(MatFileTest, FormatFromTheExtensionTheHeaderOrTheOption) {
   status = ParseDataFile(ReadBytes(named), "<stdin>", DataFileOptions(), &d);
   EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
   EXPECT_THAT(status.message(), StartsWith("<stdin>: a MATLAB .mat file is read from its path"));
+  // Nor can a pipe: its bytes are gone once read, so they are not handed
+  // to matio by the pipe's path.
+  const std::string fifo = TempPath("run.fifo");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { WriteBytes(fifo, ReadBytes(named)); });
+  status = ReadDataFile(fifo, DataFileOptions(), &d);
+  writer.join();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(status.message(), StartsWith(fifo + ": a MATLAB .mat file is read from its path"));
+  std::remove(fifo.c_str());
   std::remove(named.c_str());
   std::remove(unnamed.c_str());
   std::remove(csv.c_str());

@@ -1,5 +1,7 @@
 #include "tirefit/io/data_file.h"
 
+#include <sys/stat.h>
+
 #include <string_view>
 
 #include "io/file_text.h"
@@ -22,9 +24,16 @@ bool IsTtc(std::string_view text, const std::string& source, DataFormat format) 
   return EndsWith(source, ".dat") || EndsWith(source, ".DAT") || LooksLikeTtc(text);
 }
 
-bool IsMat(const std::string& path, DataFormat format) {
+// A MAT file by the format or the name; a file whose bytes look like one is
+// found once it is read (ReadDataFile).
+bool IsMatByName(const std::string& path, DataFormat format) {
   if (format != DataFormat::kAuto) return format == DataFormat::kMat;
-  return EndsWith(path, ".mat") || EndsWith(path, ".MAT") || FileLooksLikeMat(path);
+  return EndsWith(path, ".mat") || EndsWith(path, ".MAT");
+}
+
+bool IsRegularFile(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
 }
 
 // Sets the units "COLUMN:UNIT,..." names (--units) on `dataset`'s columns.
@@ -134,10 +143,18 @@ Status ParseDataFile(const std::string& text, const std::string& source,
 
 Status ReadDataFile(const std::string& path, const DataFileOptions& options, Dataset* dataset) {
   const bool standard_input = path == "-";
-  if (!standard_input && IsMat(path, options.format)) return ReadMatDataFile(path, options, dataset);
+  if (!standard_input && IsMatByName(path, options.format)) {
+    return ReadMatDataFile(path, options, dataset);
+  }
   FileText file;
   Status status = file.Open(standard_input ? "/dev/stdin" : path);
   if (!status.ok()) return status;
+  // matio reads by the path, so only a regular file can be read again (a
+  // pipe's bytes are gone: ParseDataText refuses them).
+  if (!standard_input && options.format == DataFormat::kAuto && LooksLikeMat(file.text()) &&
+      IsRegularFile(path)) {
+    return ReadMatDataFile(path, options, dataset);
+  }
   return ParseDataText(file.text(), standard_input ? kStandardInputName : path, options, &file,
                        dataset);
 }

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 
+#include "io/file_text.h"
 #include "io/temporary_file.h"
 
 namespace tirefit {
@@ -24,25 +25,13 @@ std::string ErrnoText() { return std::strerror(errno); }
 }  // namespace
 
 Status ReadFileToString(const std::string& path, std::string* contents) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return IoError(path, "cannot open: " + ErrnoText());
   struct stat info;
-  if (stat(path.c_str(), &info) != 0) return IoError(path, "cannot open: " + ErrnoText());
-  if (S_ISDIR(info.st_mode)) return IoError(path, "is a directory, not a file");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return IoError(path, "cannot open: " + ErrnoText());
-  contents->clear();
-  // A regular file is read straight into a buffer of its size; anything
-  // else (a pipe, say) in pieces.
-  if (S_ISREG(info.st_mode) && info.st_size > 0) {
-    contents->resize(static_cast<size_t>(info.st_size));
-    contents->resize(std::fread(contents->data(), 1, contents->size(), file));
-  }
-  char buffer[1 << 16];
-  size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof(buffer), file)) > 0) contents->append(buffer, got);
-  const bool failed = std::ferror(file) != 0;
-  std::fclose(file);
-  if (failed) return IoError(path, "read error: " + ErrnoText());
-  return Status::Ok();
+  const Status status = fstat(fd, &info) != 0 ? IoError(path, "cannot open: " + ErrnoText())
+                                               : ReadOpenFile(fd, info, path, contents);
+  close(fd);
+  return status;
 }
 
 int CreateTemporary(const std::string& path, std::string* temporary) {

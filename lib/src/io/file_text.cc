@@ -8,8 +8,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include "tirefit/io/file_io.h"
-
 namespace tirefit {
 namespace {
 
@@ -19,7 +17,35 @@ namespace {
 // let go early.
 constexpr off_t kMinMappedBytes = off_t{1} << 20;
 
+// read(2), again when a signal interrupts it.
+ssize_t ReadSome(int fd, char* buffer, size_t size) {
+  ssize_t got;
+  do {
+    got = read(fd, buffer, size);
+  } while (got < 0 && errno == EINTR);
+  return got;
+}
+
 }  // namespace
+
+Status ReadOpenFile(int fd, const struct stat& info, const std::string& path,
+                    std::string* contents) {
+  if (S_ISDIR(info.st_mode)) return Status::IoError(path + ": is a directory, not a file");
+  contents->resize(S_ISREG(info.st_mode) ? static_cast<size_t>(info.st_size) : 0);
+  size_t size = 0;
+  ssize_t got = 1;
+  while (size < contents->size() &&
+         (got = ReadSome(fd, contents->data() + size, contents->size() - size)) > 0) {
+    size += static_cast<size_t>(got);
+  }
+  contents->resize(size);
+  char buffer[1 << 16];
+  while (got > 0 && (got = ReadSome(fd, buffer, sizeof(buffer))) > 0) {
+    contents->append(buffer, static_cast<size_t>(got));
+  }
+  if (got < 0) return Status::IoError(path + ": read error: " + std::strerror(errno));
+  return Status::Ok();
+}
 
 FileText::~FileText() {
   if (map_ == nullptr) return;
@@ -28,15 +54,22 @@ FileText::~FileText() {
 }
 
 Status FileText::Open(const std::string& path) {
+  // One descriptor for the checks and the bytes: a pipe is read as it was
+  // opened (opened twice, a FIFO's writer could be gone).
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Status::IoError(path + ": cannot open: " + std::strerror(errno));
   struct stat info;
-  const bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
-                       info.st_size >= kMinMappedBytes;
-  void* map = regular ? mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0)
-                      : MAP_FAILED;
+  if (fstat(fd, &info) != 0) {
+    const Status status = Status::IoError(path + ": cannot open: " + std::strerror(errno));
+    close(fd);
+    return status;
+  }
+  const bool large = S_ISREG(info.st_mode) && info.st_size >= kMinMappedBytes;
+  void* map = large ? mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0)
+                    : MAP_FAILED;
   if (map == MAP_FAILED) {  // small, not a regular file, or empty: read it whole
-    if (fd >= 0) close(fd);
-    Status status = ReadFileToString(path, &read_);
+    const Status status = ReadOpenFile(fd, info, path, &read_);
+    close(fd);
     text_ = read_;
     return status;
   }

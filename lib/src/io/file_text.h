@@ -5,9 +5,18 @@
 #include <string>
 #include <string_view>
 
+#include <sys/stat.h>
+
 #include "tirefit/status.h"
 
 namespace tirefit {
+
+/// The bytes of the open file `fd` (whose fstat is `info`) to its end, for
+/// ReadFileToString and FileText: a regular file straight into a buffer of
+/// its size, then anything more (a pipe, or a file that grew) in pieces. A
+/// directory or a read error give kIoError naming `path`.
+Status ReadOpenFile(int fd, const struct stat& info, const std::string& path,
+                    std::string* contents);
 
 /// The bytes of a file for one pass of reading: a regular file of 1 MiB or
 /// more is mapped read-only (no copy, and pages already read can be let

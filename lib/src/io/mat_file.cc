@@ -490,15 +490,4 @@ bool LooksLikeMat(std::string_view bytes) {
   return bytes.substr(0, 19) == "MATLAB 5.0 MAT-file" || bytes.substr(0, 19) == "MATLAB 7.3 MAT-file";
 }
 
-bool FileLooksLikeMat(const std::string& path) {
-  struct stat info;  // a pipe is not read here: its bytes would be gone
-  if (stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return false;
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return false;
-  char start[19];
-  const size_t got = std::fread(start, 1, sizeof(start), file);
-  std::fclose(file);
-  return LooksLikeMat(std::string_view(start, got));
-}
-
 }  // namespace tirefit

@@ -14,7 +14,7 @@ namespace tirefit {
 
 /// The layout of a data file.
 enum class DataFormat {
-  kAuto,  ///< MAT for a `.mat` path or a file LooksLikeMat; TTC for a `.dat`
+  kAuto,  ///< MAT for a `.mat` path or a regular file LooksLikeMat; TTC for a `.dat`
           ///< path or a text LooksLikeTtc; else CSV.
   kCsv,   ///< ReadCsv
   kTtc,   ///< ReadTtc

@@ -49,10 +49,6 @@ const std::vector<std::pair<std::string, std::string>>& MatDefaultUnits();
 /// MAT-file" or "MATLAB 7.3 MAT-file".
 bool LooksLikeMat(std::string_view bytes);
 
-/// Whether the regular file at `path` begins so (false for anything else:
-/// a pipe is not read, its bytes would be gone).
-bool FileLooksLikeMat(const std::string& path);
-
 }  // namespace tirefit
 
 #endif  // TIREFIT_IO_MAT_FILE_H_
