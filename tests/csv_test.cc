@@ -637,6 +637,28 @@ TEST(CsvRowReaderTest, ARowRefusedAfterItsFirstCellsNamesTheCellAsBefore) {
   }
 }
 
+TEST(CsvRowReaderTest, NumbersAroundTheShortDecimalLimitsReadAsTheirLiterals) {
+  // A decimal of at most 19 digits that is at most 2^53 as an integer is
+  // read as m / 10^k, anything else by fast_float: each value must be the
+  // double the compiler makes of the same literal (bit for bit), on both
+  // sides of each limit: 2^53 and 2^53 + 1 (a tie, to even: 2^53), 19 and 20
+  // digits, 16 and 17 significant digits, a fraction of 19 digits, -0.
+  const std::string cells[] = {"9007199254740992", "9007199254740993", "1234567890123456789",
+                               "12345678901234567890", "-0.1452088729406265",
+                               "-0.43562661882187953", ".0000000000000000001", "0.1", "-0",
+                               "5.", "-.25", "+0.3"};
+  const double values[] = {9007199254740992.0, 9007199254740993.0, 1234567890123456789.0,
+                           12345678901234567890.0, -0.1452088729406265, -0.43562661882187953,
+                           .0000000000000000001, 0.1, -0.0, 5., -.25, +0.3};
+  std::string text = "v\n";
+  for (const std::string& cell : cells) text += cell + "\n";
+  const Dataset d = ParseOk(text);
+  ASSERT_EQ(d.num_rows(), 12);
+  for (size_t i = 0; i < 12; ++i) {
+    EXPECT_EQ(Bits(d.column(0)[i]), Bits(values[i])) << cells[i];
+  }
+}
+
 // Rows "i,i/4,-i" from 0 to rows - 1, at least 1 MiB for 60 000 rows.
 std::string CountingRows(int rows, const char* line_end = "\n") {
   std::string text = "a,b,c" + std::string(line_end);

@@ -32,9 +32,11 @@ NumberError ParsePlainNumber(const char* begin, const char* end, double* value);
 /// Reads the plain number at the start of [begin, end), if there is one that
 /// fits a double: sets *value and returns where it ends; returns nullptr for
 /// anything else (not a number, "inf"/"nan", beyond the largest double).
-/// Whatever follows the number is left to the caller. One pass: the number
-/// is read by fast_float, whose syntax is the plain grammar once a leading
-/// '+' is stripped and non-finite results are refused.
+/// Whatever follows the number is left to the caller. One pass: a short
+/// decimal without an exponent (at most 2^53 as an integer, at most 22
+/// fraction digits) is m / 10^k, exactly; any other number is read by
+/// fast_float, whose syntax is the plain grammar once a leading '+' is
+/// stripped and non-finite results are refused.
 const char* ReadPlainNumberPrefix(const char* begin, const char* end, double* value);
 
 /// ParsePlainNumber for text already known to be a whole plain number
