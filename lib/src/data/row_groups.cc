@@ -150,14 +150,18 @@ std::vector<int32_t> SmallGroups(const RowGroups& groups, int64_t min_rows) {
   return small;
 }
 
-std::string GroupName(const RowGroups& groups, int32_t g) {
-  std::string name;
-  for (size_t k = 0; k < groups.key_names.size(); ++k) {
+std::string ConditionLabel(const std::vector<std::string>& names, const std::vector<double>& values) {
+  std::string label;
+  for (size_t k = 0; k < names.size(); ++k) {
     char value[32];
-    std::snprintf(value, sizeof(value), "%.6g", groups.keys[static_cast<size_t>(g)][k]);
-    name += (name.empty() ? "" : " ") + groups.key_names[k] + "=" + value;
+    std::snprintf(value, sizeof(value), "%.6g", values[k]);
+    label += (label.empty() ? "" : " ") + names[k] + "=" + value;
   }
-  return name.empty() ? "all rows" : name;
+  return label.empty() ? "all rows" : label;
+}
+
+std::string GroupName(const RowGroups& groups, int32_t g) {
+  return ConditionLabel(groups.key_names, groups.keys[static_cast<size_t>(g)]);
 }
 
 std::vector<int32_t> CountSweeps(const RowGroups& groups, const std::vector<double>& slip) {

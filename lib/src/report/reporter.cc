@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tirefit/data/row_groups.h"
 #include "util/numbers.h"
 
 namespace tirefit {
@@ -357,15 +358,6 @@ std::string Line(std::string line) {
   return line + "\n";
 }
 
-// "fz=4000 gamma=0": a group's condition.
-std::string GroupLabel(const std::vector<std::string>& keys, const GroupStats& group) {
-  std::string label;
-  for (size_t k = 0; k < keys.size(); ++k) {
-    label += (label.empty() ? "" : " ") + keys[k] + "=" + Printf("%.6g", group.key[k]);
-  }
-  return label.empty() ? "all rows" : label;
-}
-
 void PrintChannels(const std::vector<ChannelStats>& channels, std::ostream& out) {
   out << "\nPer channel (unscaled):\n";
   for (const ChannelStats& channel : channels) {
@@ -374,7 +366,7 @@ void PrintChannels(const std::vector<ChannelStats>& channels, std::ostream& out)
         << channel.unit << ", R^2 " << RSquared(channel.stats.r2) << "\n";
     if (channel.groups.size() < 2) continue;
     for (const GroupStats& group : channel.groups) {
-      out << "    " << Pad(GroupLabel(channel.group_keys, group), 34) << Pad(std::to_string(group.rows) + " rows", 11)
+      out << "    " << Pad(ConditionLabel(channel.group_keys, group.key), 34) << Pad(std::to_string(group.rows) + " rows", 11)
           << "RMS " << Pad(Printf("%.4g", group.stats.rms), 10) << "max "
           << Pad(Printf("%.4g", group.stats.max_abs_error), 10) << "R^2 "
           << RSquared(group.stats.r2) << "\n";

@@ -69,9 +69,12 @@ RowGroups GroupRows(const TireData& data, const ModelInfo& model,
 /// The groups with fewer than `min_rows` rows, in group order.
 std::vector<int32_t> SmallGroups(const RowGroups& groups, int64_t min_rows);
 
-/// "fz=4000 gamma=0.0349" for group `g`: its key's levels (SI, 6
+/// "fz=4000 gamma=0.0349": the levels `values` of the keys `names` (SI, 6
 /// significant digits, as the reports' group tables print them); "all
 /// rows" when there is no key.
+std::string ConditionLabel(const std::vector<std::string>& names, const std::vector<double>& values);
+
+/// ConditionLabel of group `g`'s key.
 std::string GroupName(const RowGroups& groups, int32_t g);
 
 /// Per group, its sweeps: runs of consecutive rows (in file order) of the
