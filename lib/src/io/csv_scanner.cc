@@ -427,15 +427,14 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
     return LocatedError(source, layout.first_line, 1, "no data rows after " + layout.before_data);
   }
   std::vector<std::vector<double>>& kept = parts[0];
-  ParallelFor(threads, static_cast<int64_t>(kept_count), [&](int, int64_t begin, int64_t end) {
-    for (int64_t k = begin; k < end; ++k) {
-      std::vector<double>& column = kept[static_cast<size_t>(k)];
-      for (size_t s = 1; s < parts.size(); ++s) {
-        const std::vector<double>& part = parts[s][static_cast<size_t>(k)];
-        column.insert(column.end(), part.begin(), part.end());
-      }
+  // On this thread: appending the columns on two threads at once (their
+  // page faults together) was slower on the 2-vCPU VM when it was loaded
+  // (85-99 ms a read against 98-110, 3 rounds).
+  for (size_t k = 0; k < kept_count; ++k) {
+    for (size_t s = 1; s < parts.size(); ++s) {
+      kept[k].insert(kept[k].end(), parts[s][k].begin(), parts[s][k].end());
     }
-  });
+  }
   *columns = std::move(kept);
   return Status::Ok();
 }

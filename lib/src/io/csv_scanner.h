@@ -323,9 +323,12 @@ std::vector<bool> KeepMask(const std::vector<std::string>& names,
                            const std::vector<std::string>& columns);
 
 /// Reads every data row of `text` from `layout.begin` to the end into one
-/// column per kept name (in order), in parallel slices written straight
-/// into columns sized once from the line count (the first error in file
-/// order wins, as one pass from the top would find it). Every row must hold
+/// column per kept name (in order), in parallel slices cut at line feeds:
+/// the first appends to the result's columns, the others to their own,
+/// appended after (no pass counting lines first, no zero-filled columns);
+/// the first error in file order wins, with the message one pass from the
+/// top would give (a failed slice is read again from its first line, known
+/// once the slices before it are read). Every row must hold
 /// one plain number per name, kept or not; blank lines may only end the
 /// file; a '#' line after the first row is refused as a misplaced comment.
 Status ReadTableRows(std::string_view text, const std::string& source, const TableLayout& layout,
