@@ -314,23 +314,35 @@ TEST(MatFileTest, AMatlab4FileOrAMissingOneIsRefused) {
   EXPECT_THAT(status.message(), StartsWith(path + ": cannot open: "));
 }
 
+// Two channels, a string and the channel list with their units.
+void WriteSmallRun(const std::string& path, const Form& form) {
+  MatWriter writer(path, form.version, form.compressed);
+  writer.AddDoubles("SA", {-1.0, 0.0, 1.0});
+  writer.AddDoubles("FY", {100.0, 0.0, -100.0});
+  writer.AddText("tireid", "Hoosier");
+  writer.AddChannelList({"SA", "FY"}, {"deg", "lb"});
+}
+
 // Every prefix of a file of each form is refused cleanly (never a crash or
 // a hang), but for those that end where a variable does: a MAT 5 file of
 // fewer variables, which reads as those. A MAT-file header before bytes
-// that are no variables is refused too; a compressed file with any byte
-// changed is refused (zlib's check) or, where the change alters nothing
-// inflated, reads the same.
+// that are no variables is refused too. A MAT 5 file with any one byte
+// changed (x ^ 0x5A) is refused in one line, or reads what its bytes now
+// say: compressed, zlib's check refuses any change to what it inflates to
+// (the header's text and bits inflating ignores read the same); an
+// uncompressed one has no check, so tirefit's walk of each variable's
+// elements refuses a change to any tag, size, class, flag, dimension, name
+// or field name (before the walk, matio hung on 11 of these 800 bytes and
+// read wrong data on 34), and what is left are the bytes of a value, of a
+// unit's text and of the struct's name `channel`, which read as changed:
+// the expected data are then those bytes, read where matio wrote them (at
+// the expected values' and texts' bytes in the file), and without
+// `channel` the units are the TTC's SI defaults.
 TEST(MatFileTest, TruncatedOrDamagedFilesAreRefusedWithoutACrash) {
   for (const Form& form : kForms) {
     SCOPED_TRACE(form.name);
     const std::string path = TempPath(std::string("whole_") + form.name);
-    {
-      MatWriter writer(path, form.version, form.compressed);
-      writer.AddDoubles("SA", {-1.0, 0.0, 1.0});
-      writer.AddDoubles("FY", {100.0, 0.0, -100.0});
-      writer.AddText("tireid", "Hoosier");
-      writer.AddChannelList({"SA", "FY"}, {"deg", "lb"});
-    }
+    WriteSmallRun(path, form);
     const std::string whole = ReadBytes(path);
     ASSERT_GT(whole.size(), 128u);
     const std::string cut = TempPath(std::string("cut_") + form.name);
@@ -356,20 +368,43 @@ TEST(MatFileTest, TruncatedOrDamagedFilesAreRefusedWithoutACrash) {
     }
     // Cut after SA, after FY and after tireid (before the channel list).
     EXPECT_EQ(shorter_files, form.version == MAT_FT_MAT5 ? 3 : 0);
-    for (size_t i = 0; form.compressed && i < whole.size(); ++i) {
+    // Where the uncompressed file holds the bytes no check covers (npos in
+    // a compressed one, where they are inflated).
+    const auto values_at = [&](int j) {
+      return whole.find(std::string(reinterpret_cast<const char*>(expected.column(j).data()), 3 * sizeof(double)));
+    };
+    const size_t sa_at = values_at(0), fy_at = values_at(1);
+    const size_t deg_at = whole.find("deg", 128), lb_at = whole.find("lb", 128);
+    const size_t list_at = whole.find("channel", 128);
+    if (form.version == MAT_FT_MAT5) {
+      ASSERT_EQ(sa_at == std::string::npos, form.compressed);
+    }
+    for (size_t i = 0; form.version == MAT_FT_MAT5 && i < whole.size(); ++i) {
       std::string damaged = whole;
       damaged[i] = static_cast<char>(damaged[i] ^ 0x5A);
       WriteBytes(cut, damaged);
       Dataset d;
       const Status status = ReadMat(cut, {}, &d);
-      if (status.ok()) {  // the header's text, or bits the inflated bytes do not depend on
-        ASSERT_EQ(d.column_names(), expected.column_names()) << i;
-        ASSERT_EQ(d.column(0), expected.column(0)) << i;
-        ASSERT_EQ(d.column(1), expected.column(1)) << i;
-        ASSERT_EQ(d.unit(1), "lb") << i;
+      if (!status.ok()) {
+        ASSERT_EQ(status.code(), StatusCode::kInvalidInput) << i << ": " << status.message();
+        ASSERT_THAT(status.message(), StartsWith(cut + ": ")) << i;
+        ASSERT_EQ(status.message().find('\n'), std::string::npos) << i << ": " << status.message();
         continue;
       }
-      ASSERT_EQ(status.code(), StatusCode::kInvalidInput) << i;
+      std::vector<double> sa = expected.column(0), fy = expected.column(1);
+      std::string deg = "deg", lb = "lb";
+      if (sa_at != std::string::npos) {
+        std::memcpy(sa.data(), damaged.data() + sa_at, 3 * sizeof(double));
+        std::memcpy(fy.data(), damaged.data() + fy_at, 3 * sizeof(double));
+        deg = damaged.substr(deg_at, 3);
+        lb = damaged.substr(lb_at, 2);
+      }
+      const bool no_list = list_at != std::string::npos && i >= list_at && i < list_at + 7;
+      ASSERT_EQ(d.column_names(), expected.column_names()) << i;
+      ASSERT_EQ(d.column(0), sa) << i;
+      ASSERT_EQ(d.column(1), fy) << i;
+      ASSERT_EQ(d.unit(0), no_list ? "deg" : deg) << i;
+      ASSERT_EQ(d.unit(1), no_list ? "N" : lb) << i;
     }
     std::string garbage = whole.substr(0, 128);
     for (int i = 0; i < 1000; ++i) garbage += static_cast<char>((i * 7919 + 13) % 251);
@@ -379,6 +414,26 @@ TEST(MatFileTest, TruncatedOrDamagedFilesAreRefusedWithoutACrash) {
     std::remove(cut.c_str());
     std::remove(path.c_str());
   }
+}
+
+// The byte of an uncompressed file matio hung on, as docs/data.md recorded
+// it: the size of the struct's field names ("name", "units": 16 bytes),
+// its high byte changed (0x5A000010 bytes), is refused naming the variable
+// and the element. The offsets are where matio lays the file out (xxd):
+// the struct `channel` at byte 360, its field names' tag at 424.
+TEST(MatFileTest, ADamagedFieldNamesSizeIsRefusedNamingItsByte) {
+  const std::string path = TempPath("field_names.mat");
+  WriteSmallRun(path, kForms[0]);
+  std::string bytes = ReadBytes(path);
+  ASSERT_EQ(bytes.substr(424, 8), std::string("\x01\0\0\0\x10\0\0\0", 8));  // miINT8, 16 bytes
+  bytes[431] = static_cast<char>(bytes[431] ^ 0x5A);
+  WriteBytes(path, bytes);
+  Dataset d;
+  const Status status = ReadMat(path, {}, &d);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(status.message(), path + ": the variable at byte 360 is damaged: at byte 424, the field names: "
+                                     "1509949456 bytes, past its parent's end at byte 800");
+  std::remove(path.c_str());
 }
 
 }  // namespace
