@@ -135,6 +135,7 @@ class RowSink {
   /// Appends the block's rows to the columns (before a row read cell by
   /// cell, and at the end).
   void Flush() {
+    if (rows_ == 0) return;
     for (size_t k = 0; k < kept_.size(); ++k) {
       const double* first = block_.data() + k * kBlockRows;
       columns_[kept_[k]]->insert(columns_[kept_[k]]->end(), first, first + rows_);
