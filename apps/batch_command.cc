@@ -282,7 +282,8 @@ void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Jo
   std::vector<Job*> pending;
   for (Job& job : *jobs) {
     if (!job.run) continue;
-    datasets.AddUse(DataKey(job.flags));
+    Console quiet = Console::Capturing();
+    datasets.AddUse(DataKey(job.flags), ColumnsToRead(Run{job.flags, quiet}));
     pending.push_back(&job);
   }
   BatchProgress progress(static_cast<int64_t>(pending.size()), show_progress);

@@ -8,11 +8,13 @@ std::string DatasetCache::Key(const std::string& path, const std::string& option
   return path + '\0' + options;
 }
 
-void DatasetCache::AddUse(const std::string& key) {
+void DatasetCache::AddUse(const std::string& key, const std::vector<std::string>& columns) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::unique_ptr<Entry>& entry = entries_[key];
   if (entry == nullptr) entry = std::make_unique<Entry>();
   ++entry->uses;
+  entry->every_column = entry->every_column || columns.empty();
+  entry->columns.insert(columns.begin(), columns.end());
 }
 
 DatasetCache::Entry* DatasetCache::Find(const std::string& key) {
@@ -26,8 +28,14 @@ Status DatasetCache::Get(const std::string& key, const std::string& path,
                          const DataFileOptions& options, std::shared_ptr<const Dataset>* dataset) {
   Entry* entry = Find(key);
   std::call_once(entry->read, [&] {
+    DataFileOptions kept = options;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      kept.columns.clear();
+      if (!entry->every_column) kept.columns.assign(entry->columns.begin(), entry->columns.end());
+    }
     auto read = std::make_shared<Dataset>();
-    entry->status = ReadDataFile(path, options, read.get());
+    entry->status = ReadDataFile(path, kept, read.get());
     std::lock_guard<std::mutex> lock(mutex_);
     if (entry->status.ok()) entry->dataset = std::move(read);
   });

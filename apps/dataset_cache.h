@@ -4,7 +4,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "tirefit/io/data_file.h"
 #include "tirefit/io/dataset.h"
@@ -14,19 +16,21 @@ namespace tirefit::cli {
 /// The data files of a batch, each read once however many rows use it, and
 /// released when the last of those rows is done. A file is known by its path
 /// and the options that read it (the same path read with other units is
-/// another entry). Get and Release may be called from several threads.
+/// another entry), and is read keeping the columns its rows read, all of
+/// them if one row needs every column. Get and Release may be called from
+/// several threads.
 class DatasetCache {
  public:
   /// The key of `path` read with `options`.
   static std::string Key(const std::string& path, const std::string& options);
 
-  /// Counts one more row that will Get `key`. Call for every row before
-  /// the rows run.
-  void AddUse(const std::string& key);
+  /// Counts one more row that will Get `key` and read `columns` of it
+  /// (empty: every column). Call for every row before the rows run.
+  void AddUse(const std::string& key, const std::vector<std::string>& columns);
 
-  /// The file of `key`: read (ReadDataFile) by the first caller, while
-  /// later callers wait for it; every caller gets the same dataset, or the
-  /// same error.
+  /// The file of `key`: read (ReadDataFile with `options`, keeping the
+  /// columns of every AddUse) by the first caller, while later callers wait
+  /// for it; every caller gets the same dataset, or the same error.
   Status Get(const std::string& key, const std::string& path, const DataFileOptions& options,
              std::shared_ptr<const Dataset>* dataset);
 
@@ -39,6 +43,8 @@ class DatasetCache {
     Status status;
     std::shared_ptr<const Dataset> dataset;
     int uses = 0;
+    std::set<std::string> columns;  // of every use so far
+    bool every_column = false;      // a use read every column
   };
   Entry* Find(const std::string& key);
 

@@ -90,6 +90,16 @@ Status LoadModel(const Run& run, const std::string& default_model, Inputs* input
   return Status::Ok();
 }
 
+std::vector<std::string> ColumnsToRead(const Run& run) {
+  Inputs inputs;
+  ColumnMap columns;
+  if (!LoadModel(run, "magic-trick", &inputs).ok() ||
+      !ParseColumnMap(run.flags.columns, inputs.model->info(), &columns).ok()) {
+    return {};
+  }
+  return ColumnsRead(run, inputs.model->info(), columns);
+}
+
 Status LoadInputs(const Run& run, Inputs* inputs) {
   Status status = LoadModel(run, "magic-trick", inputs);
   if (!status.ok()) return status;

@@ -48,9 +48,16 @@ std::string DataPath(const Settings& flags);
 /// The DatasetCache key of DataPath with the flags that say how to read it.
 std::string DataKey(const Settings& flags);
 
-/// DataPath read as MakeDataFileOptions says: from run.datasets when the
-/// run has them (a batch: every column), else from the file, keeping only
-/// `columns` (DataFileOptions::columns).
+/// The columns of --data that LoadInputs reads with `run`'s flags: the
+/// model's (ColumnsForModel), --where's and --weights'. Empty (every
+/// column) when the model or --columns cannot be read: the run then says
+/// why.
+std::vector<std::string> ColumnsToRead(const Run& run);
+
+/// DataPath read as MakeDataFileOptions says, keeping only `columns`
+/// (DataFileOptions::columns): from run.datasets when the run has them (a
+/// batch: the file keeps the columns of all the rows that share it), else
+/// from the file.
 Status ReadSharedData(const Run& run, const std::vector<std::string>& columns,
                       std::shared_ptr<const Dataset>* dataset);
 

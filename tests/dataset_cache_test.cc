@@ -29,7 +29,7 @@ TEST_F(DatasetCacheTest, ReadsAFileOnceForEveryRowThatUsesIt) {
   const std::string path = WriteData();
   DatasetCache cache;
   const std::string key = DatasetCache::Key(path, "csv");
-  for (int row = 0; row < 3; ++row) cache.AddUse(key);
+  for (int row = 0; row < 3; ++row) cache.AddUse(key, {});
   std::shared_ptr<const Dataset> first, second, third;
   ASSERT_TRUE(cache.Get(key, path, DataFileOptions(), &first).ok());
   EXPECT_EQ(first->num_rows(), 2);
@@ -55,7 +55,7 @@ TEST_F(DatasetCacheTest, EveryThreadGetsTheSameDataset) {
   DatasetCache cache;
   const std::string key = DatasetCache::Key(path, "");
   constexpr int kThreads = 8;
-  for (int t = 0; t < kThreads; ++t) cache.AddUse(key);
+  for (int t = 0; t < kThreads; ++t) cache.AddUse(key, {});
   std::vector<std::shared_ptr<const Dataset>> got(kThreads);
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
@@ -69,14 +69,31 @@ TEST_F(DatasetCacheTest, AnErrorIsEveryRowsError) {
   const std::string path = Path("nosuch.csv");
   DatasetCache cache;
   const std::string key = DatasetCache::Key(path, "");
-  cache.AddUse(key);
-  cache.AddUse(key);
+  cache.AddUse(key, {});
+  cache.AddUse(key, {});
   std::shared_ptr<const Dataset> dataset;
   const Status first = cache.Get(key, path, DataFileOptions(), &dataset);
   EXPECT_FALSE(first.ok());
   EXPECT_NE(first.message().find("nosuch.csv"), std::string::npos) << first.message();
   testing::WriteFile(path, "slip_ratio,fz,fx\n0.1,1000,800\n");  // too late: read once
   EXPECT_EQ(cache.Get(key, path, DataFileOptions(), &dataset).message(), first.message());
+}
+
+TEST_F(DatasetCacheTest, KeepsTheColumnsOfAllItsRowsOrEveryColumn) {
+  const std::string path = Path("wide.csv");
+  testing::WriteFile(path, "a,b,c,d\n1,2,3,4\n5,6,7,8\n");
+  auto read = [&](const std::vector<std::vector<std::string>>& uses) {
+    DatasetCache cache;
+    const std::string key = DatasetCache::Key(path, "");
+    for (const std::vector<std::string>& columns : uses) cache.AddUse(key, columns);
+    std::shared_ptr<const Dataset> dataset;
+    EXPECT_TRUE(cache.Get(key, path, DataFileOptions(), &dataset).ok());
+    return dataset->column_names();
+  };
+  // The union of the rows' columns, in the file's order.
+  EXPECT_EQ(read({{"c"}, {"a", "c"}}), (std::vector<std::string>{"a", "c"}));
+  // A row that reads every column (an empty list) gets them all.
+  EXPECT_EQ(read({{"b"}, {}}), (std::vector<std::string>{"a", "b", "c", "d"}));
 }
 
 TEST_F(DatasetCacheTest, OtherOptionsAreAnotherEntry) {
