@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -99,6 +100,31 @@ TEST_F(BatchTest, FitsEveryRowAndSummarisesInManifestOrder) {
   EXPECT_NE(result.err.find("tirefit: batch: [####################] 6/6 fits, 0 failed"),
             std::string::npos)
       << result.err;
+}
+
+TEST_F(BatchTest, OnATerminalTheProgressIsOneLineRedrawn) {
+  // stderr on a pseudo-terminal (util-linux's script(1) records what the
+  // terminal received): each drawing returns to the line's start and
+  // clears what is left of it, and only the last ends the line.
+  const std::string typescript = Path("typescript");
+  const std::string command = ShellQuote(TIREFIT_CLI) + " batch --manifest=" +
+                              ShellQuote(Path("m.csv")) + " >/dev/null";
+  ASSERT_EQ(std::system(("script -qec " + ShellQuote(command) + " " + ShellQuote(typescript) +
+                         " >/dev/null 2>&1").c_str()),
+            0);
+  const std::string screen = ReadFile(typescript);
+  const std::string last = "\rtirefit: batch: [####################] 6/6 fits, 0 failed, ";
+  const size_t first_draw = screen.find("\rtirefit: batch: [");
+  const size_t final_draw = screen.find(last);
+  ASSERT_NE(first_draw, std::string::npos) << screen;
+  ASSERT_NE(final_draw, std::string::npos) << screen;
+  const size_t end = screen.find('\n', final_draw);
+  ASSERT_NE(end, std::string::npos) << screen;
+  // The drawings, each ending in "erase to the end of the line", on one line.
+  const std::string drawn = screen.substr(first_draw, end - first_draw);
+  EXPECT_EQ(drawn.find('\n'), std::string::npos) << drawn;
+  EXPECT_NE(drawn.find("\033[K"), std::string::npos) << drawn;
+  EXPECT_EQ(drawn.find("ETA", final_draw - first_draw), std::string::npos) << drawn;  // done
 }
 
 TEST_F(BatchTest, ARowFitsAsTirefitFitFitsIt) {
