@@ -45,7 +45,7 @@ add_subdirectory(lib)
 add_subdirectory(apps)
 
 if(TIREFIT_FUZZ)
-  foreach(fuzzer csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer)
+  foreach(fuzzer csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer mat_fuzzer)
     add_executable(${fuzzer} tests/fuzz/${fuzzer}.cc)
     target_link_libraries(${fuzzer} PRIVATE tirefit glog::glog)
     target_include_directories(${fuzzer} PRIVATE lib/src)

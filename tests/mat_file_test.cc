@@ -308,6 +308,13 @@ TEST(MatFileTest, AMatlab4FileOrAMissingOneIsRefused) {
   Status status = ReadMat(path, {}, &d);
   EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
   EXPECT_THAT(status.message(), HasSubstr("a MATLAB 4 file"));
+  // What mat_fuzzer found: no MAT 5 header, and what matio read as a MAT 4
+  // variable's name length, "-fil" (1818846765 bytes), it allocated; the
+  // file is refused before matio sees it.
+  WriteBytes(path, std::string("\0\0\0\0\x05\0AB 5.0 MAT-file Pl\0\0\x09\0\0\0\x18\0siat", 36));
+  status = ReadMat(path, {}, &d);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(status.message(), path + ": a MATLAB 4 file (or no MAT-file): tirefit reads the MAT 5, 7 and 7.3 forms");
   std::remove(path.c_str());
   status = ReadDataFile(path, DataFileOptions(), &d);
   EXPECT_EQ(status.code(), StatusCode::kIoError);

@@ -10,10 +10,10 @@ build="$root/build-fuzz"
 "$root/tools/setup.sh"
 CXX=clang++ CC=clang cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTIREFIT_FUZZ=ON -DTIREFIT_BUILD_TESTS=OFF -DTIREFIT_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" --target csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer
+cmake --build "$build" --target csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer mat_fuzzer
 
 corpus="$build/corpus"
-mkdir -p "$corpus/csv" "$corpus/spec" "$corpus/number" "$corpus/tir" "$corpus/ttc"
+mkdir -p "$corpus/csv" "$corpus/spec" "$corpus/number" "$corpus/tir" "$corpus/ttc" "$corpus/mat"
 # Inputs that once failed, kept as seeds.
 cp "$root"/tests/fuzz/corpus/csv/* "$corpus/csv/"
 head -c 2000 "$root/datasets/beckman-ferrari-fx.csv" > "$corpus/csv/beckman-head.csv"
@@ -29,9 +29,11 @@ done
 cp "$root"/tests/data/tir/*.tir "$corpus/tir/"
 cp "$root"/tests/fuzz/corpus/ttc/* "$corpus/ttc/"
 head -c 3000 "$root/datasets/mf61-rig-run.dat" > "$corpus/ttc/rig-run-head.dat"
+# Small runs as matio and scipy write them, MAT 5 and compressed 7.
+cp "$root"/tests/fuzz/corpus/mat/* "$corpus/mat/"
 
 cd "$build"
-for fuzzer in csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer; do
+for fuzzer in csv_fuzzer spec_fuzzer number_fuzzer tir_fuzzer ttc_fuzzer mat_fuzzer; do
   dir=${fuzzer%_fuzzer}
   max_len=4096
   if [[ $fuzzer == tir_fuzzer ]]; then max_len=30000; fi  # whole property files

@@ -743,6 +743,30 @@ Status CheckMat5Elements(const std::string& path) {
   return Status::Ok();
 }
 
+// Whether the first `size` bytes of a file, `header`, are a MAT 5 / 7 or
+// 7.3 file's header: at bytes 124 to 127, where matio looks, the version
+// (0x0100; 0x0200 for 7.3) and the byte-order mark ("IM", or "MI" when
+// written big-endian).
+bool HasMat5Header(const unsigned char* header, size_t size) {
+  if (size < 128 || (header[126] != 'I' && header[126] != 'M') || header[127] != (header[126] == 'I' ? 'M' : 'I')) {
+    return false;
+  }
+  const unsigned version = header[126] == 'I' ? header[124] | header[125] << 8 : header[124] << 8 | header[125];
+  return version == 0x0100 || version == 0x0200;
+}
+
+// Whether `header` begins as a MAT 4 file's first variable does: its type
+// MOPT as a decimal number, little- or big-endian (M 0-4: the byte order;
+// O 0; P 0-5: the precision; T 0-2: full, text or sparse).
+bool LooksLikeMat4(const unsigned char* header, size_t size) {
+  if (size < 20) return false;
+  for (const bool swapped : {false, true}) {
+    const uint32_t type = Word(header, swapped);
+    if (type < 5000 && type / 100 % 10 == 0 && type / 10 % 10 <= 5 && type % 10 <= 2) return true;
+  }
+  return false;
+}
+
 // Opens `path` for matio: kIoError as ReadFileToString words it for a
 // missing file or a directory, kInvalidInput for what matio cannot read.
 Status OpenMat(const std::string& path, MatFile* mat) {
@@ -751,21 +775,30 @@ Status OpenMat(const std::string& path, MatFile* mat) {
     return Status::IoError(path + ": cannot open: " + std::strerror(errno));
   }
   if (S_ISDIR(info.st_mode)) return Status::IoError(path + ": is a directory, not a file");
-  mat->reset(Matio().Open(path.c_str(), MAT_ACC_RDONLY));
-  if (*mat != nullptr) {
-    switch (Matio().GetVersion(mat->get())) {
-      case MAT_FT_MAT5: return CheckMat5Elements(path);
-      case MAT_FT_MAT73: return Status::Ok();  // HDF5 checks the file's length itself
-      default:
-        return Status::InvalidInput(path + ": a MATLAB 4 file (or no MAT-file): tirefit reads the "
-                                           "MAT 5, 7 and 7.3 forms");
-    }
-  }
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return Status::IoError(path + ": cannot open: " + std::strerror(errno));
+  unsigned char header[128];
+  const size_t read = std::fread(header, 1, sizeof(header), file);
   std::fclose(file);
-  return Status::InvalidInput(path + ": not a MATLAB .mat file that can be read (no MAT 5, 7 or 7.3 "
-                                     "header, or a damaged one)");
+  // Without a MAT 5 / 7.3 header matio tries the file as MAT 4, whose first
+  // variable's name length it allocates unchecked.
+  const Status v4 = Status::InvalidInput(path + ": a MATLAB 4 file (or no MAT-file): tirefit reads the "
+                                                "MAT 5, 7 and 7.3 forms");
+  if (!HasMat5Header(header, read)) {
+    return LooksLikeMat4(header, read) ? v4 : Status::InvalidInput(path + ": not a MATLAB .mat file that can be "
+                                                                          "read (no MAT 5, 7 or 7.3 header, or a "
+                                                                          "damaged one)");
+  }
+  mat->reset(Matio().Open(path.c_str(), MAT_ACC_RDONLY));
+  if (*mat == nullptr) {
+    return Status::InvalidInput(path + ": not a MATLAB .mat file that can be read (no MAT 5, 7 or 7.3 "
+                                       "header, or a damaged one)");
+  }
+  switch (Matio().GetVersion(mat->get())) {
+    case MAT_FT_MAT5: return CheckMat5Elements(path);
+    case MAT_FT_MAT73: return Status::Ok();  // HDF5 checks the file's length itself
+    default: return v4;
+  }
 }
 
 // ReadMat under the lock.
