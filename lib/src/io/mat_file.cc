@@ -567,7 +567,7 @@ class Mat5Walk {
     }
     const uint32_t class_type = flag_word & 0xFF;
     const bool complex = (flag_word & 0x0800) != 0;
-    if (class_type < MAT_C_CELL || class_type > MAT_C_OPAQUE || (flag_word & ~0x0EFFu) != 0) {
+    if (class_type < MAT_C_CELL || class_type > MAT_C_OPAQUE || (flag_word & 0xF100) != 0) {  // bytes 2, 3: undefined
       return Fail(flags.at, "the array flags (" + std::to_string(flag_word) + "): no class and flags");
     }
     if (!SkipTo(flags)) return false;
@@ -648,7 +648,7 @@ class Mat5Walk {
       }
     }
     if (!SkipTo(names)) return false;
-    for (uint64_t i = 0; i < count; ++i) {
+    for (uint64_t i = 0; fields > 0 && i < count; ++i) {  // no fields: nothing to count through
       for (uint64_t f = 0; f < fields; ++f) {
         if (!CheckNested(end, depth)) return false;
       }
