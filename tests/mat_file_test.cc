@@ -443,5 +443,35 @@ TEST(MatFileTest, ADamagedFieldNamesSizeIsRefusedNamingItsByte) {
   std::remove(path.c_str());
 }
 
+// A MAT 5 data element, little-endian: type, byte count, data padded to 8
+// bytes (the MAT-File Format).
+std::string Mat5Element(uint32_t type, const std::string& data) {
+  std::string element(8, '\0');
+  const uint32_t words[2] = {type, static_cast<uint32_t>(data.size())};
+  std::memcpy(element.data(), words, sizeof(words));
+  return element + data + std::string((8 - data.size() % 8) % 8, '\0');
+}
+std::string Int32s(std::vector<int32_t> values) {
+  return std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(int32_t));
+}
+
+// A struct without fields but of (2^31 - 1)^2 elements, written by hand
+// (matio cannot write one): there is nothing in it to check, and the walk
+// of its elements must not count through them (a version did: a hang).
+TEST(MatFileTest, AStructOfNoFieldsAndManyElementsIsReadAtOnce) {
+  const std::string path = TempPath("no_fields.mat");
+  MatWriter(path, MAT_FT_MAT5).AddDoubles("SA", {1.0});
+  const std::string many = Mat5Element(MAT_T_UINT32, Int32s({MAT_C_STRUCT, 0})) +
+                           Mat5Element(MAT_T_INT32, Int32s({INT32_MAX, INT32_MAX})) +
+                           Mat5Element(MAT_T_INT8, "s") + Mat5Element(MAT_T_INT32, Int32s({32})) +
+                           Mat5Element(MAT_T_INT8, "");
+  WriteBytes(path, ReadBytes(path) + Mat5Element(MAT_T_MATRIX, many));
+  Dataset d;
+  const Status status = ReadMat(path, {}, &d);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(d.column_names(), std::vector<std::string>{"SA"});
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace tirefit
