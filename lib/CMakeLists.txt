@@ -13,6 +13,7 @@ add_library(tirefit
   src/io/dataset.cc
   src/io/file_io.cc
   src/io/file_text.cc
+  src/io/mat5_structure.cc
   src/io/mat_file.cc
   src/io/matio_library.cc
   src/io/tir_file.cc
