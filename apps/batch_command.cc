@@ -280,10 +280,20 @@ void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
 void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
   DatasetCache datasets;
   std::vector<Job*> pending;
+  // The columns a row reads depend on these flags only: rows that share
+  // them (a programme of one .tir) load the model once here.
+  std::map<std::string, std::vector<std::string>> columns_of;
   for (Job& job : *jobs) {
     if (!job.run) continue;
-    Console quiet = Console::Capturing();
-    datasets.AddUse(DataKey(job.flags), ColumnsToRead(Run{job.flags, quiet}));
+    const Settings& flags = job.flags;
+    const std::string reads = flags.tir + '\0' + flags.model + '\0' + flags.columns + '\0' +
+                              flags.where + '\0' + flags.weights;
+    auto it = columns_of.find(reads);
+    if (it == columns_of.end()) {
+      Console quiet = Console::Capturing();
+      it = columns_of.emplace(reads, ColumnsToRead(Run{flags, quiet})).first;
+    }
+    datasets.AddUse(DataKey(flags), it->second);
     pending.push_back(&job);
   }
   BatchProgress progress(static_cast<int64_t>(pending.size()), show_progress);
