@@ -3,6 +3,7 @@
 // is left in the folder.
 
 #include "tirefit/io/file_io.h"
+#include "io/file_text.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -77,6 +78,24 @@ TEST_F(FileIoTest, WritesNoneWhenOneCannotBeWritten) {
   EXPECT_EQ(status.message(), dir_ + "/./a.tir: named for two outputs");
   EXPECT_EQ(Read("a.tir"), "old");
   EXPECT_EQ(Names(), (std::vector<std::string>{"a.tir", "folder"}));
+}
+
+TEST_F(FileIoTest, AMappedFileShortenedWhileReadIsAFailedCopyNotACrash) {
+  // 2 MiB: mapped (FileText maps files of 1 MiB or more). Shortened to 1 kB
+  // by "another process", its rows past the new end are refused by Copy;
+  // reading them through the mapping would raise SIGBUS.
+  const std::string path = Path("big.csv");
+  ASSERT_TRUE(WriteFileAtomically(path, std::string(size_t{2} << 20, '1')).ok());
+  FileText file;
+  ASSERT_TRUE(file.Open(path).ok());
+  ASSERT_TRUE(file.mapped());
+  char bytes[100];
+  ASSERT_TRUE(file.Copy(1 << 20, sizeof(bytes), bytes));
+  EXPECT_EQ(std::string(bytes, sizeof(bytes)), std::string(sizeof(bytes), '1'));
+  ASSERT_EQ(truncate(path.c_str(), 1024), 0);
+  EXPECT_FALSE(file.Copy(1 << 20, sizeof(bytes), bytes));
+  EXPECT_FALSE(file.Copy(1000, sizeof(bytes), bytes));  // crosses the new end
+  EXPECT_TRUE(file.Copy(0, sizeof(bytes), bytes));
 }
 
 }  // namespace

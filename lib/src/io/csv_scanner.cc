@@ -220,7 +220,11 @@ Slice ReadSliceFromFile(const FileText& file, const std::string& source, size_t 
   int64_t next_line = line;
   while (offset + filled < end) {
     const size_t wanted = std::min(buffer.size() - filled, end - offset - filled);
-    file.Copy(offset + filled, wanted, &buffer[filled]);
+    if (!file.Copy(offset + filled, wanted, &buffer[filled])) {
+      slice.status = Status::IoError(source + ": cannot read: the file changed while it was read "
+                                              "(shortened by another process?)");
+      return slice;
+    }
     filled += wanted;
     size_t lines_end = filled;  // after the buffer's last line feed, or the slice's end
     if (offset + filled < end) {
@@ -388,7 +392,8 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
   // Slice 0 reads into the result, whose columns have room for every row;
   // the others into their own, appended once all are read. A slice's first
   // line, known only then, is taken as 0 meanwhile: a slice that failed is
-  // read again from the text, from its true first line, for the message.
+  // read again from the text, from its true first line, for the message
+  // (not one the file failed to give: its text may be gone).
   const bool from_file = layout.file != nullptr && layout.file->mapped();
   const size_t kept_count = layout.keep.empty()
                                 ? n
@@ -411,7 +416,7 @@ Status ReadTableRows(std::string_view text, const std::string& source, const Tab
   int64_t line = layout.first_line;
   for (size_t s = 0; s < slices.size(); ++s) {
     Slice slice = std::move(slices[s]);
-    if (!slice.status.ok()) {
+    if (!slice.status.ok() && slice.status.code() != StatusCode::kIoError) {
       std::vector<std::vector<double>> scratch(kept_count);
       slice = ReadSlice(text, source, cuts[s], cuts[s + 1], line, layout,
                         ColumnTargets(layout.keep, n, &scratch));

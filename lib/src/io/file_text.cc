@@ -81,14 +81,19 @@ Status FileText::Open(const std::string& path) {
   return Status::Ok();
 }
 
-void FileText::Copy(size_t offset, size_t size, char* out) const {
+bool FileText::Copy(size_t offset, size_t size, char* out) const {
+  if (map_ == nullptr) {
+    std::memcpy(out, text_.data() + offset, size);
+    return true;
+  }
   size_t done = 0;
-  while (map_ != nullptr && done < size) {
+  while (done < size) {
     const ssize_t got = pread(fd_, out + done, size - done, static_cast<off_t>(offset + done));
-    if (got <= 0) break;
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
     done += static_cast<size_t>(got);
   }
-  if (done < size) std::memcpy(out + done, text_.data() + offset + done, size - done);
+  return true;
 }
 
 void FileText::Release(size_t begin, size_t end) const {

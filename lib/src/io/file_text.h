@@ -41,9 +41,11 @@ class FileText {
   /// Copies text()[offset, offset + size) to `out` by reading the file
   /// (pread), not its mapping: no page of the mapping is touched (mapping
   /// pages is the dearest part of reading a mapped file: 24 ms for 39 MB on
-  /// the AMD VM, against 7 ms to read it 256 kB at a time). Bytes the read
-  /// does not give are copied from the mapping.
-  void Copy(size_t offset, size_t size, char* out) const;
+  /// the AMD VM, against 7 ms to read it 256 kB at a time). For text read
+  /// into memory, a copy. False when the file no longer has those bytes
+  /// (another process shortened it) or cannot be read: the mapping is not
+  /// touched then, as its pages past the file's new end would raise SIGBUS.
+  bool Copy(size_t offset, size_t size, char* out) const;
 
   /// Lets the pages that lie wholly inside text()[begin, end) go from the
   /// process's memory (a mapped file: they are read again from the page
