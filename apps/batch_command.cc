@@ -280,18 +280,16 @@ void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
 void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
   DatasetCache datasets;
   std::vector<Job*> pending;
-  // The columns a row reads depend on these flags only: rows that share
-  // them (a programme of one .tir) load the model once here.
+  // Rows of one ColumnsKey (a programme of one .tir) load the model once here.
   std::map<std::string, std::vector<std::string>> columns_of;
   for (Job& job : *jobs) {
     if (!job.run) continue;
     const Settings& flags = job.flags;
-    const std::string reads = flags.tir + '\0' + flags.model + '\0' + flags.columns + '\0' +
-                              flags.where + '\0' + flags.weights;
-    auto it = columns_of.find(reads);
+    const std::string key = ColumnsKey(flags);
+    auto it = columns_of.find(key);
     if (it == columns_of.end()) {
       Console quiet = Console::Capturing();
-      it = columns_of.emplace(reads, ColumnsToRead(Run{flags, quiet})).first;
+      it = columns_of.emplace(key, ColumnsToRead(Run{flags, quiet})).first;
     }
     datasets.AddUse(DataKey(flags), it->second);
     pending.push_back(&job);

@@ -100,6 +100,11 @@ std::vector<std::string> ColumnsToRead(const Run& run) {
   return ColumnsRead(run, inputs.model->info(), columns);
 }
 
+std::string ColumnsKey(const Settings& flags) {
+  return flags.tir + '\0' + flags.model + '\0' + flags.columns + '\0' + flags.where + '\0' +
+         flags.weights;
+}
+
 Status LoadInputs(const Run& run, Inputs* inputs) {
   Status status = LoadModel(run, "magic-trick", inputs);
   if (!status.ok()) return status;

@@ -54,6 +54,10 @@ std::string DataKey(const Settings& flags);
 /// why.
 std::vector<std::string> ColumnsToRead(const Run& run);
 
+/// The flags ColumnsToRead depends on, as one string: runs with equal keys
+/// read the same columns.
+std::string ColumnsKey(const Settings& flags);
+
 /// DataPath read as MakeDataFileOptions says, keeping only `columns`
 /// (DataFileOptions::columns): from run.datasets when the run has them (a
 /// batch: the file keeps the columns of all the rows that share it), else

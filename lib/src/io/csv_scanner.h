@@ -195,15 +195,14 @@ class CsvScanner {
   // with at least one digit, shorter than 300 bytes and not followed by an
   // exponent (so that it fits a double); null for anything else.
   static const char* DecimalEnd(const char* begin, const char* end) {
-    auto is_digit = [](char c) { return static_cast<unsigned char>(c - '0') < 10; };
     const char* p = begin;
     if (p != end && (*p == '-' || *p == '+')) ++p;
     const char* integer = p;
-    while (p != end && is_digit(*p)) ++p;
+    while (p != end && IsDecimalDigit(*p)) ++p;
     std::ptrdiff_t digits = p - integer;
     if (p != end && *p == '.') {
       const char* fraction = ++p;
-      while (p != end && is_digit(*p)) ++p;
+      while (p != end && IsDecimalDigit(*p)) ++p;
       digits += p - fraction;
     }
     if (digits == 0 || p - begin >= 300 || (p != end && (*p == 'e' || *p == 'E'))) return nullptr;
