@@ -286,7 +286,11 @@ class Mat5Walk {
     }
     if (!SkipTo(flags)) return false;
     if (class_type == MAT_C_OPAQUE || class_type == MAT_C_FUNCTION) {
-      return SkipTo(matrix);  // no dimensions: nothing tirefit reads, only their bounds checked
+      // A MATLAB object or function handle: matio allocates whatever the
+      // tags inside say (the fuzzer took 2 GB from a 272-byte file), in a
+      // layout of its own, and no rig channel is one.
+      return Fail(flags.at, "a MATLAB object or function handle (class " + std::to_string(class_type) +
+                                "), which tirefit does not read");
     }
     if (!ReadTagOf(end, "the dimensions", MAT_T_INT32, 0, &dims)) return false;
     if (dims.small || dims.size < 8 || dims.size % 4 != 0) {
