@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "tirefit/io/mat_file.h"
@@ -52,6 +53,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   tirefit::Dataset kept;
   if (!tirefit::ReadMat(path, {first}, &kept).ok()) std::abort();
   if (kept.num_columns() != 1 || kept.column_names()[0] != first) std::abort();
-  if (kept.column(0) != dataset.column(0) || kept.unit(0) != dataset.unit(0)) std::abort();
+  // Bit for bit: a channel may hold NaN, which == never matches.
+  const std::vector<double>& all = dataset.column(0);
+  const std::vector<double>& one = kept.column(0);
+  if (one.size() != all.size() || std::memcmp(one.data(), all.data(), all.size() * sizeof(double)) != 0 ||
+      kept.unit(0) != dataset.unit(0)) {
+    std::abort();
+  }
   return 0;
 }
