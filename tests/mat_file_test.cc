@@ -473,5 +473,18 @@ TEST(MatFileTest, AStructOfNoFieldsAndManyElementsIsReadAtOnce) {
   std::remove(path.c_str());
 }
 
+TEST(MatFileTest, AMatlabObjectIsRefusedBeforeMatioReadsIt) {
+  // A 272-byte file (the mat fuzzer's find) whose second variable is of
+  // class 17 (an object) with an inner tag of 2 046 951 494 bytes: matio
+  // allocated that much. Objects are refused by their array flags (byte
+  // 216 of the file: the variable's tag at 208, then the flags' tag).
+  const std::string path = std::string(TIREFIT_TEST_DATA_DIR) + "/mat/object-with-damaged-name.mat";
+  Dataset d;
+  const Status status = ReadMat(path, {}, &d);
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(status.message(), path + ": the variable at byte 208 is damaged: at byte 216, a MATLAB "
+                                     "object or function handle (class 17), which tirefit does not read");
+}
+
 }  // namespace
 }  // namespace tirefit
