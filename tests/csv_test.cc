@@ -26,6 +26,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fast_float/fast_float.h>
+
 #include "tirefit/io/dataset.h"
 #include "tirefit/status.h"
 #include "util/numbers.h"
@@ -656,6 +658,56 @@ TEST(CsvRowReaderTest, NumbersAroundTheShortDecimalLimitsReadAsTheirLiterals) {
   ASSERT_EQ(d.num_rows(), 12);
   for (size_t i = 0; i < 12; ++i) {
     EXPECT_EQ(Bits(d.column(0)[i]), Bits(values[i])) << cells[i];
+  }
+}
+
+TEST(NumberReaderTest, EveryDecimalReadsAsFastFloatsFromChars) {
+  // The one-pass reader (Clinger's division, Eisel-Lemire on the digits it
+  // gathered, else fast_float's from_chars) must give from_chars' double
+  // bit for bit, and stop where from_chars stops: on seeded random doubles
+  // of every magnitude written as %.17g (17 significant digits, most above
+  // 2^53 as an integer), in the shortest form, with 1 to 21 digits, in
+  // fixed notation with leading zeros, and on random digit strings of up
+  // to 25 digits with the point anywhere.
+  std::mt19937_64 random(20261225);
+  std::vector<std::string> numbers;
+  char text[512];
+  for (int i = 0; i < 40000; ++i) {
+    double value = 0.0;
+    const uint64_t bits = random();
+    std::memcpy(&value, &bits, sizeof value);
+    if (!std::isfinite(value)) continue;
+    int exponent = 0;
+    const double fraction = std::frexp(value, &exponent);
+    const double scaled = std::ldexp(fraction, static_cast<int>(random() % 140) - 70);
+    for (const double v : {value, scaled}) {
+      std::snprintf(text, sizeof text, "%.17g", v);
+      numbers.push_back(text);
+      numbers.push_back(FormatShortest(v));
+      std::snprintf(text, sizeof text, "%.*g", static_cast<int>(1 + random() % 21), v);
+      numbers.push_back(text);
+      std::snprintf(text, sizeof text, "%.*f", static_cast<int>(random() % 30), scaled);
+      numbers.push_back(text);
+    }
+    std::string digits;
+    const int length = 1 + static_cast<int>(random() % 25);
+    for (int d = 0; d < length; ++d) digits += static_cast<char>('0' + random() % 10);
+    digits.insert(random() % (digits.size() + 1), ".");
+    numbers.push_back((random() % 2 ? "-" : "") + digits);
+  }
+  for (const std::string& number : numbers) {
+    const char* end = number.data() + number.size();
+    double expected = 0.0;
+    const char* from = number[0] == '+' ? number.data() + 1 : number.data();
+    const auto parsed = fast_float::from_chars(from, end, expected);
+    double value = 0.0;
+    const char* stop = ReadPlainNumberPrefix(number.data(), end, &value);
+    if (parsed.ec != std::errc() || !std::isfinite(expected)) {
+      EXPECT_EQ(stop, nullptr) << number;
+      continue;
+    }
+    ASSERT_EQ(stop, parsed.ptr) << number;
+    ASSERT_EQ(Bits(value), Bits(expected)) << number;
   }
 }
 

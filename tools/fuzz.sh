@@ -22,7 +22,8 @@ printf 'a,b\n1,2\n\n3,4\n' > "$corpus/csv/blank.csv"
 printf 'A=9.5:9.75:0.125,B=30.5:31.5:0.125,P=2.25:2.5:0.125' > "$corpus/spec/grid"
 printf 'b0=1.65,b2=1688,b4=229' > "$corpus/spec/start"
 printf 'x:slip_ratio,fz:FZ,y:fx' > "$corpus/spec/columns"
-for number in -581.997162746031 +.5e-3 1. 1e309 1e-400 0x10 inf nan 1e 12345678901234567890123; do
+for number in -581.997162746031 +.5e-3 1. 1e309 1e-400 0x10 inf nan 1e 12345678901234567890123 \
+    -2667.8051056205836 0.0029999999999999996 9007199254740993 -0.20000000000000001; do
   printf '%s' "$number" > "$corpus/number/$number"
 done
 
