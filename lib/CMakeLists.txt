@@ -84,6 +84,20 @@ set_source_files_properties(src/solve/gram.cc PROPERTIES
 set_source_files_properties(src/models/magic_formula_simd.cc PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-fno-builtin-sin;-fno-builtin-cos;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 target_link_libraries(tirefit PRIVATE mvec)
+# tirefit_soname(VAR NAME DIRS): VAR = the soname (libNAME.so.N) of the
+# shared library NAME found in DIRS, for a dlopen of the library the
+# package names at build time.
+function(tirefit_soname var name dirs)
+  find_library(_library NAMES ${name} HINTS ${dirs} NO_CACHE REQUIRED)
+  file(REAL_PATH "${_library}" _file)
+  get_filename_component(_file "${_file}" NAME)
+  string(REGEX MATCH "^lib${name}\\.so\\.[0-9]+" _soname "${_file}")
+  if(NOT _soname)
+    message(FATAL_ERROR "${name}: cannot tell the soname of ${_library} (${_file})")
+  endif()
+  set(${var} "${_soname}" PARENT_SCOPE)
+endfunction()
+
 # MATLAB .mat run files are read with matio (Debian: libmatio-dev), loaded
 # with dlopen when the first one is read (src/io/matio_library.h: it brings
 # 31 shared libraries with HDF5, too many to load in every process), so only
@@ -91,13 +105,7 @@ target_link_libraries(tirefit PRIVATE mvec)
 # .mat files with it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-find_library(TIREFIT_MATIO_LIBRARY NAMES matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
-file(REAL_PATH "${TIREFIT_MATIO_LIBRARY}" _matio_file)
-get_filename_component(_matio_file "${_matio_file}" NAME)
-string(REGEX MATCH "^libmatio\\.so\\.[0-9]+" TIREFIT_MATIO_SONAME "${_matio_file}")
-if(NOT TIREFIT_MATIO_SONAME)
-  message(FATAL_ERROR "matio: cannot tell the soname of ${TIREFIT_MATIO_LIBRARY} (${_matio_file})")
-endif()
+tirefit_soname(TIREFIT_MATIO_SONAME matio "${MATIO_LIBRARY_DIRS}")
 target_include_directories(tirefit PRIVATE ${MATIO_INCLUDE_DIRS})
 set_source_files_properties(src/io/matio_library.cc PROPERTIES
   COMPILE_DEFINITIONS "TIREFIT_MATIO_SONAME=\"${TIREFIT_MATIO_SONAME}\"")
@@ -107,13 +115,18 @@ target_link_libraries(tirefit PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # tirefit::plot: the figures of a fit, drawn with PLplot (Debian:
 # libplplot-dev, plplot-driver-cairo); kept apart so that the core library
-# does not depend on it.
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
-add_library(tirefit_plot src/report/plots.cc)
+# does not depend on it. PLplot itself is loaded with dlopen when the first
+# figure is drawn (src/report/plplot_library.h: it brings 14 shared
+# libraries), so only its header is used at build time.
+pkg_check_modules(PLPLOT REQUIRED plplot)
+tirefit_soname(TIREFIT_PLPLOT_SONAME plplot "${PLPLOT_LIBRARY_DIRS}")
+add_library(tirefit_plot src/report/plots.cc src/report/plplot_library.cc)
 add_library(tirefit::plot ALIAS tirefit_plot)
 set_target_properties(tirefit_plot PROPERTIES EXPORT_NAME plot POSITION_INDEPENDENT_CODE ON)
-target_include_directories(tirefit_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tirefit_plot PUBLIC tirefit PRIVATE PkgConfig::PLPLOT
+target_include_directories(tirefit_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PLPLOT_INCLUDE_DIRS})
+set_source_files_properties(src/report/plplot_library.cc PROPERTIES
+  COMPILE_DEFINITIONS "TIREFIT_PLPLOT_SONAME=\"${TIREFIT_PLPLOT_SONAME}\"")
+target_link_libraries(tirefit_plot PUBLIC tirefit PRIVATE ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:tirefit_warnings>)
 
 install(TARGETS tirefit EXPORT tirefitTargets

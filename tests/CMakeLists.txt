@@ -23,6 +23,7 @@ endfunction()
 # Library: data in -> model -> objective -> search / fit -> report out.
 tirefit_add_test(csv_test)
 tirefit_add_test(file_io_test)
+tirefit_add_test(shared_library_test)
 tirefit_add_test(range_test)
 tirefit_add_test(parameter_spec_test)
 tirefit_add_test(tire_data_test)

@@ -31,7 +31,7 @@ ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
 
 stage "installed package: find_package(tirefit) from an outside project"
 prefix="$root/build/install-test"
-rm -rf "$prefix" "$root/build/example" "$root/build/example-tir"
+rm -rf "$prefix" "$root/build/example" "$root/build/example-tir" "$root/build/example-plot"
 cmake --install "$root/build" --prefix "$prefix" >/dev/null
 # The installed binary reads the data installed beside it (found from where
 # it runs, not from the configure-time prefix or the source tree).
@@ -47,6 +47,19 @@ cmake -S "$root/docs/examples/fit_tir" -B "$root/build/example-tir" -G Ninja \
 cmake --build "$root/build/example-tir"
 "$root/build/example-tir/fit_tir" "$root/tests/data/tir/MagicFormula61_Paramerters.tir" \
   "$root/build/example-tir/fitted.tir"
+# The plot component: PLplot is loaded when the first figure is drawn.
+cmake -S "$root/docs/examples/plot_beckman" -B "$root/build/example-plot" -G Ninja \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$root/build/example-plot"
+mkdir -p "$root/build/example-plot/figures"
+"$root/build/example-plot/plot_beckman" "$root/datasets/beckman-ferrari-fx.csv" \
+  "$root/build/example-plot/figures"
+for figure in y-vs-x y-residuals-vs-x y-residuals-vs-fz; do
+  for extension in svg png; do
+    [[ -s "$root/build/example-plot/figures/$figure.$extension" ]] ||
+      { echo "plot_beckman drew no $figure.$extension" >&2; exit 1; }
+  done
+done
 
 if ((sanitize)); then
   stage "build (AddressSanitizer + UndefinedBehaviorSanitizer)"

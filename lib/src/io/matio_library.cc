@@ -1,19 +1,9 @@
 #include "io/matio_library.h"
 
-#include <dlfcn.h>
-
-#include <mutex>
+#include "util/shared_library.h"
 
 namespace tirefit {
 namespace {
-
-// Looks up every function; false (and `error`) if one is missing.
-template <typename Function>
-bool Find(void* handle, const char* name, Function* function, std::string* error) {
-  *function = reinterpret_cast<Function>(dlsym(handle, name));
-  if (*function == nullptr) *error = std::string(TIREFIT_MATIO_SONAME) + " has no " + name;
-  return *function != nullptr;
-}
 
 struct Loaded {
   MatioLibrary library;
@@ -22,23 +12,17 @@ struct Loaded {
 
 Loaded Load() {
   Loaded loaded;
-  void* handle = dlopen(TIREFIT_MATIO_SONAME, RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* why = dlerror();
-    loaded.error = why != nullptr ? why : TIREFIT_MATIO_SONAME;
-    return loaded;
-  }
+  SharedLibrary matio(TIREFIT_MATIO_SONAME, &loaded.error);
   MatioLibrary& m = loaded.library;
-  std::string& e = loaded.error;
-  const bool all = Find(handle, "Mat_Open", &m.Open, &e) && Find(handle, "Mat_Close", &m.Close, &e) &&
-                   Find(handle, "Mat_GetVersion", &m.GetVersion, &e) &&
-                   Find(handle, "Mat_LogInitFunc", &m.LogInitFunc, &e) &&
-                   Find(handle, "Mat_VarFree", &m.VarFree, &e) &&
-                   Find(handle, "Mat_VarGetNumberOfFields", &m.VarGetNumberOfFields, &e) &&
-                   Find(handle, "Mat_VarGetStructFieldnames", &m.VarGetStructFieldnames, &e) &&
-                   Find(handle, "Mat_VarRead", &m.VarRead, &e) &&
-                   Find(handle, "Mat_VarReadNextInfo", &m.VarReadNextInfo, &e);
-  if (!all) dlclose(handle);  // kept open for the process's life otherwise
+  const bool all = matio.Find("Mat_Open", &m.Open) && matio.Find("Mat_Close", &m.Close) &&
+                   matio.Find("Mat_GetVersion", &m.GetVersion) &&
+                   matio.Find("Mat_LogInitFunc", &m.LogInitFunc) &&
+                   matio.Find("Mat_VarFree", &m.VarFree) &&
+                   matio.Find("Mat_VarGetNumberOfFields", &m.VarGetNumberOfFields) &&
+                   matio.Find("Mat_VarGetStructFieldnames", &m.VarGetStructFieldnames) &&
+                   matio.Find("Mat_VarRead", &m.VarRead) &&
+                   matio.Find("Mat_VarReadNextInfo", &m.VarReadNextInfo);
+  if (all) matio.KeepOpen();
   return loaded;
 }
 

@@ -3,8 +3,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <plplot/plstream.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -16,6 +14,7 @@
 #include <numeric>
 
 #include "io/temporary_file.h"
+#include "report/plplot_library.h"
 
 
 namespace tirefit {
@@ -32,7 +31,7 @@ constexpr int kFirstGroup = 4;
 constexpr int kGroupColours = 10;
 constexpr int kFirstMark = kFirstGroup + kGroupColours;
 
-void SetPalette(plstream& pls) {
+void SetPalette(const PlplotLibrary& pls) {
   const PLINT r[] = {255, 0, 225, 190, 31, 255, 44, 214, 148, 140, 227, 0, 188, 23, 255, 255};
   const PLINT g[] = {255, 0, 225, 190, 119, 127, 160, 39, 103, 86, 119, 0, 189, 190, 40, 165};
   const PLINT b[] = {255, 0, 225, 190, 180, 14, 44, 40, 189, 75, 194, 0, 34, 207, 40, 0};
@@ -43,7 +42,7 @@ void SetPalette(plstream& pls) {
   const PLFLT red[] = {0.267, 0.231, 0.129, 0.369, 0.993};
   const PLFLT green[] = {0.005, 0.322, 0.569, 0.788, 0.906};
   const PLFLT blue[] = {0.329, 0.546, 0.549, 0.384, 0.144};
-  pls.scmap1l(true, 5, stops, red, green, blue);
+  pls.scmap1l(1, 5, stops, red, green, blue, nullptr);  // no alternative hue paths
   // Plain numbers on the axes up to 6 digits, not "(x10^4)".
   pls.sxax(6, 0);
   pls.syax(6, 0);
@@ -64,7 +63,7 @@ std::string& AbortMessage() {
 
 void OnPlplotAbort(const char* message) { AbortMessage() = message; }
 
-using Draw = std::function<void(plstream&)>;
+using Draw = std::function<void(const PlplotLibrary&)>;
 
 // "alpha: slip angle [rad]", "fx: longitudinal force [N]"; a
 // dimensionless variable's unit is shown as [-].
@@ -114,7 +113,7 @@ std::pair<double, double> PaddedRange(const std::vector<const std::vector<double
 
 // A viewport that leaves the right third of the page to the legend, the
 // window, grid lines and a labelled box.
-void DrawFrame(plstream& pls, double x_lo, double x_hi, double y_lo, double y_hi,
+void DrawFrame(const PlplotLibrary& pls, double x_lo, double x_hi, double y_lo, double y_hi,
                const std::string& x_label, const std::string& y_label, const std::string& title,
                double right = 0.6) {
   pls.adv(0);
@@ -136,7 +135,7 @@ struct LegendEntry {
 };
 
 // The legend, by default right of the viewport, centred.
-void DrawLegend(plstream& pls, const std::vector<LegendEntry>& entries,
+void DrawLegend(const PlplotLibrary& pls, const std::vector<LegendEntry>& entries,
                 PLINT position = PL_POSITION_OUTSIDE | PL_POSITION_RIGHT) {
   const PLINT n = static_cast<PLINT>(entries.size());
   std::vector<PLINT> options, colours, text_colours, styles, symbol_numbers;
@@ -213,7 +212,7 @@ std::string StepNote(size_t step) {
 
 // Scatter of (x[r], y[r]) for every step-th row, coloured by group, the
 // other groups' rows first so that the colours lie on top.
-void DrawRows(plstream& pls, const RowGroups& groups, const std::vector<int>& colours,
+void DrawRows(const PlplotLibrary& pls, const RowGroups& groups, const std::vector<int>& colours,
               const std::vector<double>& x, const std::vector<double>& y, size_t step) {
   std::vector<std::vector<PLFLT>> gx(static_cast<size_t>(groups.count()));
   std::vector<std::vector<PLFLT>> gy(gx.size());
@@ -250,7 +249,7 @@ std::vector<LegendEntry> GroupLegend(const ModelInfo& model, const RowGroups& gr
 // The data and fitted curves of one channel against its slip.
 Draw ChannelFigure(const FigureInputs& inputs, int channel, const std::vector<FittedCurve>& curves,
                    const std::vector<int32_t>& shown, size_t step) {
-  return [&inputs, channel, &curves, &shown, step](plstream& pls) {
+  return [&inputs, channel, &curves, &shown, step](const PlplotLibrary& pls) {
     const Objective& objective = *inputs.objective;
     const ModelInfo& model = objective.info();
     const VariableInfo& info = model.channels[static_cast<size_t>(channel)];
@@ -282,7 +281,7 @@ Draw ChannelFigure(const FigureInputs& inputs, int channel, const std::vector<Fi
 Draw ResidualFigure(const FigureInputs& inputs, int channel, int input,
                     const std::vector<double>& residuals, const std::vector<int32_t>& shown,
                     size_t step) {
-  return [&inputs, channel, input, &residuals, &shown, step](plstream& pls) {
+  return [&inputs, channel, input, &residuals, &shown, step](const PlplotLibrary& pls) {
     const Objective& objective = *inputs.objective;
     const ModelInfo& model = objective.info();
     const VariableInfo& info = model.channels[static_cast<size_t>(channel)];
@@ -304,7 +303,7 @@ Draw ResidualFigure(const FigureInputs& inputs, int channel, int input,
 // The χ² map: log10 χ² as filled contours with a colour bar, the marks on
 // top. Cells where χ² is not finite are drawn in the top shade.
 Draw ContourFigure(const FigureInputs& inputs) {
-  return [&inputs](plstream& pls) {
+  return [&inputs](const PlplotLibrary& pls) {
     const ChiSquareLandscape& map = *inputs.landscape;
     const ModelInfo& model = inputs.objective->info();
     const size_t nx = static_cast<size_t>(map.x.range.size());
@@ -341,7 +340,7 @@ Draw ContourFigure(const FigureInputs& inputs) {
     pls.vpor(0.1, 0.8, 0.1, 0.9);
     pls.wind(x_lo, x_hi, y_lo, y_hi);
     pls.shades(rows.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny), nullptr, x_lo, x_hi,
-               y_lo, y_hi, levels.data(), kLevels, 1.0, 0, 0.0, plcallback::fill, true, nullptr,
+               y_lo, y_hi, levels.data(), kLevels, 1.0, 0, 0.0, pls.fill, true, nullptr,
                nullptr);
     pls.col0(kInk);
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -383,22 +382,29 @@ Draw ContourFigure(const FigureInputs& inputs) {
 // Renders `draw` with `device` into `path` (which exists: mkstemp made it).
 Status RenderFile(const char* device, const std::string& path, const PlotOptions& options,
                   const Draw& draw) {
+  std::string error;
+  const PlplotLibrary* library = LoadPlplot(&error);
+  if (library == nullptr) {
+    return Status::IoError(path + ": drawing figures needs PLplot (Debian: libplplot17 and "
+                           "plplot-driver-cairo): " + error);
+  }
+  const PlplotLibrary& pls = *library;
   // PLplot's stream table and abort handler are the process's: one figure
   // at a time (a batch renders its rows' figures from several threads).
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   AbortMessage().clear();
-  plsabort(OnPlplotAbort);
-  {
-    plstream pls;
-    pls.sdev(device);
-    pls.sfnam(path.c_str());
-    pls.spage(0.0, 0.0, options.width, options.height, 0, 0);
-    SetPalette(pls);
-    pls.init();
-    draw(pls);
-  }  // ~plstream ends the page and closes the file
-  plsabort(nullptr);
+  pls.sabort(OnPlplotAbort);
+  PLINT stream = 0;
+  pls.mkstrm(&stream);  // a new stream, made the current one
+  pls.sdev(device);
+  pls.sfnam(path.c_str());
+  pls.spage(0.0, 0.0, options.width, options.height, 0, 0);
+  SetPalette(pls);
+  pls.init();
+  draw(pls);
+  pls.end1();  // ends the page, closes the file and frees the stream
+  pls.sabort(nullptr);
   struct stat info;
   if (!AbortMessage().empty()) return Status::IoError(path + ": PLplot: " + AbortMessage());
   if (stat(path.c_str(), &info) != 0 || info.st_size == 0) {
