@@ -232,6 +232,7 @@ bool Resume(const Settings& flags, Job* job) {
 std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int shard, int shards,
                           bool resume, int* resumed) {
   std::vector<Job> jobs;
+  jobs.reserve(manifest.rows.size() / static_cast<size_t>(shards) + 1);
   *resumed = 0;
   const int id_column = ColumnOf(manifest, "id");
   for (size_t i = static_cast<size_t>(shard); i < manifest.rows.size();

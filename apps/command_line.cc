@@ -12,12 +12,17 @@
 namespace tirefit::cli {
 namespace {
 
-// The flag `name` (underscores) if `command` takes it.
-bool Known(const Command& command, const std::string& name, gflags::CommandLineFlagInfo* info) {
+// Whether `command` takes the flag `name` (underscores).
+bool Takes(const Command& command, const std::string& name) {
   for (const FlagUse& flag : command.flags) {
-    if (name == flag.name) return gflags::GetCommandLineFlagInfo(name.c_str(), info);
+    if (name == flag.name) return true;
   }
   return false;
+}
+
+// The flag `name` (underscores) if `command` takes it.
+bool Known(const Command& command, const std::string& name, gflags::CommandLineFlagInfo* info) {
+  return Takes(command, name) && gflags::GetCommandLineFlagInfo(name.c_str(), info);
 }
 
 Status Usage(const Command& command, const std::string& what) {
@@ -96,9 +101,9 @@ constexpr const char* kOutputFlags[] = {"json", "out", "residuals", "tir_out", "
 
 // The value of `command`'s flag `name`, "" when it takes none or it is unset.
 std::string FileFlag(const Command& command, const char* name) {
-  gflags::CommandLineFlagInfo info;
-  if (!Known(command, name, &info) || info.current_value == "-") return "";
-  return info.current_value;
+  std::string value;  // the value alone: a flag's whole info copies its help too
+  if (!Takes(command, name) || !gflags::GetCommandLineOption(name, &value) || value == "-") return "";
+  return value;
 }
 
 std::string Dashed(std::string name) {

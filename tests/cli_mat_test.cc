@@ -7,7 +7,9 @@
 // report the same parameters to the bit; the messages are those of
 // lib/src/io/mat_file.cc, each one line, exit 2 (bad input).
 
+#include <limits>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -98,6 +100,32 @@ TEST_F(CliMatTest, BadMatFilesExitTwoInOneLineWithNoOutput) {
     ExpectOneLine(result.err);
     EXPECT_FALSE(Exists(Path("out.tir")));
   }
+}
+
+TEST_F(CliMatTest, ANanInAChannelIsRefusedAtItsRowNotFitted) {
+  // A .mat channel can hold NaN, which no text file can: every FY value is
+  // NaN here, so the first row the fit keeps (--where) is refused, exit 2,
+  // in one line naming the file, the row and the column.
+  Dataset run;
+  ASSERT_TRUE(ReadDataFile(kRigRun, DataFileOptions(), &run).ok());
+  Dataset damaged;
+  for (int j = 0; j < run.num_columns(); ++j) {
+    std::vector<double> values = run.column(j);
+    if (run.column_names()[static_cast<size_t>(j)] == "FY") {
+      values.assign(values.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    ASSERT_TRUE(damaged.AddColumn(run.column_names()[static_cast<size_t>(j)], values).ok());
+    damaged.SetUnit(j, run.unit(j), run.unit_origin(j));
+  }
+  const std::string path = Path("nan.mat");
+  WriteRigRunAsMat(damaged, path, kForms[0]);
+  const Result result = Run({"fit", "--tir=" + kMf61, "--data=" + path, "--where=ET:30..,SR:0..0",
+                             "--free=Fy0", "--json=" + Path("fit.json")});
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_THAT(result.err, ::testing::StartsWith("tirefit: " + path + ":"));
+  EXPECT_THAT(result.err, ::testing::HasSubstr(": column 'FY': fy = nan N (from nan N in SAE axes) is not a finite number\n"));
+  ExpectOneLine(result.err);
+  EXPECT_FALSE(Exists(Path("fit.json")));
 }
 
 }  // namespace

@@ -91,10 +91,14 @@ Status CheckRange(const Dataset& dataset, int column, const VariableInfo& variab
                   FormatShortest(dataset.column(column)[r]) + UnitSuffix(dataset.unit(column)) +
                   (dataset.axes() == Axes::kSae ? " in SAE axes" : "") + ")";
     }
+    // A .mat channel can hold NaN or infinity (a text file cannot).
+    const std::string why = std::isfinite(value) ? " is outside " + FormatShortest(variable.min) +
+                                                       ".." + FormatShortest(variable.max) + " " +
+                                                       variable.unit
+                                                 : " is not a finite number";
     return Status::InvalidInput(dataset.RowLocation(static_cast<int64_t>(r)) + ": column '" +
                                 dataset.column_names()[column] + "': " + variable.name + " = " +
-                                FormatShortest(value) + converted + " is outside " + FormatShortest(variable.min) + ".." +
-                                FormatShortest(variable.max) + " " + variable.unit);
+                                FormatShortest(value) + converted + why);
   }
   return Status::Ok();
 }
