@@ -18,6 +18,7 @@
 #include "dataset_cache.h"
 #include "pipeline.h"
 #include "text_table.h"
+#include "written_files.h"
 
 namespace tirefit::cli {
 namespace {
@@ -205,17 +206,19 @@ Status RowSettings(const TextTable& manifest, const TextTable::Row& row, const C
   return Status::Ok();
 }
 
-bool Exists(const std::string& path) {
+// Whether `path` is a file with something in it (a file renamed into place
+// unsynced can be empty after the machine crashed before the batch's sync).
+bool HasContents(const std::string& path) {
   struct stat info;
-  return stat(path.c_str(), &info) == 0;
+  return stat(path.c_str(), &info) == 0 && info.st_size > 0;
 }
 
 // --resume: a row whose json reports a converged fit and whose other
-// outputs exist is settled from its json.
+// outputs exist, not empty, is settled from its json.
 bool Resume(const Settings& flags, Job* job) {
-  if (flags.json.empty() || !Exists(flags.json)) return false;
+  if (flags.json.empty() || !HasContents(flags.json)) return false;
   for (const std::string* output : {&flags.tir_out, &flags.residuals}) {
-    if (!output->empty() && !Exists(*output)) return false;
+    if (!output->empty() && !HasContents(*output)) return false;
   }
   std::string text;
   if (!ReadFileToString(flags.json, &text).ok()) return false;
@@ -256,11 +259,12 @@ std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int sha
   return jobs;
 }
 
-// Runs `job`'s fit, its messages and report kept for its summary line.
-void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
+// Runs `job`'s fit, its messages and report kept for its summary line, its
+// files noted in `written`.
+void RunJob(const Command& fit, DatasetCache* datasets, WrittenFiles* written, Job* job) {
   Console console = Console::Capturing();
   BatchRow& result = job->result;
-  const Run run{job->flags, console, datasets, &result};
+  const Run run{job->flags, console, datasets, &result, written};
   const auto start = std::chrono::steady_clock::now();
   const int code = fit.run(run);
   datasets->Release(DataKey(job->flags));
@@ -277,9 +281,11 @@ void RunJob(const Command& fit, DatasetCache* datasets, Job* job) {
 }
 
 // Runs the jobs that run on `threads` threads, each taking the next job in
-// manifest order.
-void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
+// manifest order, then makes the files they wrote durable, with one flush
+// of each file system they are on.
+Status RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
   DatasetCache datasets;
+  WrittenFiles written;
   std::vector<Job*> pending;
   // Rows of one ColumnsKey (a programme of one .tir) load the model once here.
   std::map<std::string, std::vector<std::string>> columns_of;
@@ -299,7 +305,7 @@ void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Jo
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i = next++; i < pending.size(); i = next++) {
-      RunJob(fit, &datasets, pending[i]);
+      RunJob(fit, &datasets, &written, pending[i]);
       progress.RowDone(pending[i]->result.exit_code != 0);
     }
   };
@@ -309,6 +315,7 @@ void RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Jo
   work();
   for (std::thread& thread : pool) thread.join();
   progress.Finish();
+  return SyncFileSystems(written.paths());
 }
 
 // Writes --summary (all or nothing) and prints the table; the worst exit
@@ -406,7 +413,8 @@ int RunBatch(const Run& run) {
   const int threads = run.flags.threads > 0
                           ? run.flags.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  RunJobs(fit, threads, run.flags.progress, &jobs);
+  status = RunJobs(fit, threads, run.flags.progress, &jobs);
+  if (!status.ok()) return run.console.Fail(status);
   std::vector<BatchRow> rows;
   for (Job& job : jobs) rows.push_back(std::move(job.result));
   return Report(run, rows);

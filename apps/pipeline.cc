@@ -13,6 +13,7 @@
 #include "dataset_cache.h"
 #include "flags.h"
 #include "weighting.h"
+#include "written_files.h"
 #include "tirefit/report/plots.h"
 
 namespace tirefit::cli {
@@ -339,9 +340,15 @@ void SayTirOutNotWritten(const Run& run, const std::string& why) {
 
 int Emit(const Run& run, const std::vector<FileContents>& files, const std::string& text,
          StagedFigures* figures) {
-  Status status = WriteFilesAtomically(files);
+  Status status =
+      WriteFilesAtomically(files, run.written != nullptr ? FileSync::kLater : FileSync::kEach);
   if (status.ok() && figures != nullptr) status = figures->Commit();
   if (!status.ok()) return run.console.Fail(status);
+  if (run.written != nullptr) {
+    std::vector<std::string> paths = figures != nullptr ? figures->paths() : std::vector<std::string>();
+    for (const FileContents& file : files) paths.push_back(file.path);
+    run.written->Add(paths);
+  }
   run.console.Print(text);
   return 0;
 }

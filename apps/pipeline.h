@@ -123,9 +123,9 @@ Status AddTirOut(const Run& run, const Inputs& inputs, const std::vector<double>
 /// was given.
 void SayTirOutNotWritten(const Run& run, const std::string& why);
 
-/// Writes `files` all or nothing (WriteFilesAtomically), then commits
-/// `figures` (renames them to their names; may be null), then writes `text`
-/// to stdout. Returns 0, or the exit code of the failure to write (nothing
+/// Writes `files` all or nothing (WriteFilesAtomically; unsynced, and noted
+/// in run.written, for a batch row), then commits `figures` (renames them
+/// to their names; may be null), then writes `text` to stdout. Returns 0, or the exit code of the failure to write (nothing
 /// is printed then; uncommitted figures are removed with `figures`).
 int Emit(const Run& run, const std::vector<FileContents>& files, const std::string& text,
          StagedFigures* figures = nullptr);

@@ -7,6 +7,7 @@
 namespace tirefit::cli {
 
 class DatasetCache;
+class WrittenFiles;
 struct BatchRow;
 
 /// What one command runs with: its flags' values, where its report and
@@ -21,6 +22,9 @@ struct Run {
   /// Where Publish puts the fit's χ², RMS, iterations, parameters and
   /// warnings (RecordFit); null: not kept.
   BatchRow* row = nullptr;
+  /// Where the files written go, unsynced, for the batch to sync them all
+  /// once its rows have run; null: each is synced as it is written.
+  WrittenFiles* written = nullptr;
 };
 
 }  // namespace tirefit::cli

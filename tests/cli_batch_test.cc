@@ -203,6 +203,23 @@ TEST_F(BatchTest, ResumeRunsOnlyTheRowsWithoutCompleteOutputs) {
   EXPECT_EQ(WithoutSeconds(ReadFile(Path("first.csv"))), WithoutSeconds(ReadFile(Path("second.csv"))));
 }
 
+TEST_F(BatchTest, ResumeRunsARowWhoseOutputIsEmpty) {
+  // A batch syncs its rows' files once, after the last row: a machine that
+  // crashed before can leave a file renamed into place but empty. Such an
+  // output is not complete, and its row runs again.
+  WriteFile(Path("one.csv"), "id,data,model,json,residuals\nr0," + Path("run0.csv") +
+                                 ",magic-trick," + Path("one.json") + "," + Path("one-res.csv") + "\n");
+  const std::vector<std::string> batch = {"batch", "--manifest=" + Path("one.csv"), "--resume"};
+  ASSERT_EQ(Run(batch).exit_code, 0);
+  const std::string residuals = ReadFile(Path("one-res.csv"));
+  ASSERT_FALSE(residuals.empty());
+  WriteFile(Path("one-res.csv"), "");
+  const Result resumed = Run(batch);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("resumed from their outputs"), std::string::npos) << resumed.err;
+  EXPECT_EQ(ReadFile(Path("one-res.csv")), residuals);
+}
+
 TEST_F(BatchTest, ABadRowDoesNotStopTheOthers) {
   WriteFile(Path("m.csv"),
             manifest_ + "missing," + Path("nosuch.csv") + ",magic-trick,,,,,\n" +

@@ -55,6 +55,23 @@ TEST_F(FileIoTest, WritesSeveralFiles) {
   EXPECT_TRUE(WriteFilesAtomically({}).ok());
 }
 
+TEST_F(FileIoTest, FilesWrittenToSyncLaterAreWholeAndSyncedOnceAfter) {
+  // FileSync::kLater renames unsynced files into place: a reader sees them
+  // whole at once; SyncFileSystems then flushes their file system (once
+  // for the two) and names a path it cannot open.
+  ASSERT_TRUE(WriteFileAtomically(Path("b.json"), "old").ok());
+  const std::string big(size_t{3} << 20, 'x');
+  ASSERT_TRUE(WriteFilesAtomically({{Path("a.tir"), big}, {Path("b.json"), "{}"}}, FileSync::kLater).ok());
+  EXPECT_EQ(Read("a.tir"), big);
+  EXPECT_EQ(Read("b.json"), "{}");
+  EXPECT_EQ(Names(), (std::vector<std::string>{"a.tir", "b.json"}));
+  EXPECT_TRUE(SyncFileSystems({Path("a.tir"), Path("b.json")}).ok());
+  EXPECT_TRUE(SyncFileSystems({}).ok());
+  const Status status = SyncFileSystems({Path("a.tir"), Path("gone.json")});
+  EXPECT_EQ(status.code(), StatusCode::kIoError);
+  EXPECT_EQ(status.message(), Path("gone.json") + ": cannot sync: No such file or directory");
+}
+
 TEST_F(FileIoTest, WritesNoneWhenOneCannotBeWritten) {
   ASSERT_TRUE(WriteFileAtomically(Path("a.tir"), "old").ok());
   // The second file's folder does not exist: the first keeps its text.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <set>
 
 #include "io/file_text.h"
 #include "io/temporary_file.h"
@@ -61,8 +62,9 @@ void SyncFolderOf(const std::string& path) {
 }
 
 // Writes `contents` to a fresh temporary file beside `path`, synced to disk
-// and closed; its name goes to *temporary. Nothing is left behind on failure.
-Status WriteTemporary(const std::string& path, const std::string& contents,
+// when `sync` says so, and closed; its name goes to *temporary. Nothing is
+// left behind on failure.
+Status WriteTemporary(const std::string& path, const std::string& contents, FileSync sync,
                       std::string* temporary) {
   const int fd = CreateTemporary(path, temporary);
   if (fd < 0) return IoError(path, "cannot create a temporary file beside it: " + ErrnoText());
@@ -80,7 +82,7 @@ Status WriteTemporary(const std::string& path, const std::string& contents,
   }
   // The data reach the disk before the name does: a crash leaves the old
   // file or the new one, never an empty one.
-  const bool synced = fsync(fd) == 0;
+  const bool synced = sync == FileSync::kLater || fsync(fd) == 0;
   const std::string sync_error = synced ? "" : ErrnoText();
   const bool closed = close(fd) == 0;
   if (!synced || !closed) {
@@ -122,13 +124,13 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
   return WriteFilesAtomically({{path, contents}});
 }
 
-Status WriteFilesAtomically(const std::vector<FileContents>& files) {
+Status WriteFilesAtomically(const std::vector<FileContents>& files, FileSync sync) {
   Status status = CheckDestinations(files);
   if (!status.ok()) return status;
   std::vector<std::string> temporaries;
   for (const FileContents& file : files) {
     std::string temporary;
-    status = WriteTemporary(file.path, file.contents, &temporary);
+    status = WriteTemporary(file.path, file.contents, sync, &temporary);
     if (!status.ok()) {
       RemoveAll(temporaries, 0);
       return status;
@@ -142,7 +144,24 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files) {
       return IoError(files[i].path, "cannot write: " + error);
     }
   }
-  for (const FileContents& file : files) SyncFolderOf(file.path);
+  if (sync == FileSync::kEach) {
+    for (const FileContents& file : files) SyncFolderOf(file.path);
+  }
+  return Status::Ok();
+}
+
+Status SyncFileSystems(const std::vector<std::string>& paths) {
+  std::set<dev_t> synced;
+  for (const std::string& path : paths) {
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return IoError(path, "cannot sync: " + ErrnoText());
+    struct stat info;
+    bool ok = fstat(fd, &info) == 0;
+    if (ok && synced.insert(info.st_dev).second) ok = syncfs(fd) == 0;
+    const std::string error = ok ? "" : ErrnoText();
+    close(fd);
+    if (!ok) return IoError(path, "cannot sync: " + error);
+  }
   return Status::Ok();
 }
 
