@@ -47,11 +47,14 @@ def make_files(tirefit, directory, count):
     return paths
 
 
-def write_manifest(path, files, seeding):
+def write_manifest(path, files, seeding, json_dir=None):
+    """The manifest of one fit per file; with json_dir, each row also writes
+    its JSON report there (as a programme's rows do)."""
     with open(path, "w") as f:
-        f.write("id,data,model,start,seeding\n")
+        f.write("id,data,model,start,seeding%s\n" % (",json" if json_dir else ""))
         for i, data in enumerate(files):
-            f.write('f%04d,%s,magic-trick,"A=%r,B=%r,P=%r",%s\n' % ((i, data) + START + (seeding,)))
+            f.write('f%04d,%s,magic-trick,"A=%r,B=%r,P=%r",%s' % ((i, data) + START + (seeding,)))
+            f.write(",%s\n" % os.path.join(json_dir, "f%04d.json" % i) if json_dir else "\n")
 
 
 def time_batch(tirefit, manifest, summary, threads):
@@ -99,6 +102,16 @@ def main():
                             for _ in range(args.repeat))
             print(json.dumps({"kind": "batch", "what": key, "files": len(files),
                               "seconds": best[key]}))
+    # A programme's rows write their reports: one json a row (information;
+    # the Python loop writes nothing).
+    json_dir = os.path.join(args.dir, "reports")
+    os.makedirs(json_dir, exist_ok=True)
+    manifest = os.path.join(args.dir, "manifest-json.csv")
+    write_manifest(manifest, files, "none", json_dir)
+    key = "batch seeding=none threads=all, a json a row"
+    best[key] = min(time_batch(args.tirefit, manifest, os.path.join(args.dir, "summary-json.csv"), 0)
+                    for _ in range(args.repeat))
+    print(json.dumps({"kind": "batch", "what": key, "files": len(files), "seconds": best[key]}))
     loops = [python_loop(files) for _ in range(args.repeat)]
     best["python loop"] = min(t for t, _ in loops)
     print(json.dumps({"kind": "batch", "what": "python loop (loadtxt + curve_fit)",
