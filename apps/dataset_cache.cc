@@ -27,18 +27,22 @@ DatasetCache::Entry* DatasetCache::Find(const std::string& key) {
 Status DatasetCache::Get(const std::string& key, const std::string& path,
                          const DataFileOptions& options, std::shared_ptr<const Dataset>* dataset) {
   Entry* entry = Find(key);
-  std::call_once(entry->read, [&] {
-    DataFileOptions kept = options;
-    {
+  {
+    std::lock_guard<std::mutex> reading(entry->reading);
+    if (!entry->read) {
+      DataFileOptions kept = options;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        kept.columns.clear();
+        if (!entry->every_column) kept.columns.assign(entry->columns.begin(), entry->columns.end());
+      }
+      auto read = std::make_shared<Dataset>();
+      entry->status = ReadDataFile(path, kept, read.get());
       std::lock_guard<std::mutex> lock(mutex_);
-      kept.columns.clear();
-      if (!entry->every_column) kept.columns.assign(entry->columns.begin(), entry->columns.end());
+      if (entry->status.ok()) entry->dataset = std::move(read);
+      entry->read = true;
     }
-    auto read = std::make_shared<Dataset>();
-    entry->status = ReadDataFile(path, kept, read.get());
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (entry->status.ok()) entry->dataset = std::move(read);
-  });
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   CHECK(entry->uses > 0) << "DatasetCache::Get after the last Release";
   *dataset = entry->dataset;

@@ -39,7 +39,11 @@ class DatasetCache {
 
  private:
   struct Entry {
-    std::once_flag read;
+    /// Held while the file is read: by the first caller, later ones wait on
+    /// it. (A mutex, not a std::once_flag: glibc's call_once makes a futex
+    /// call every time it runs, one system call a row.)
+    std::mutex reading;
+    bool read = false;
     Status status;
     std::shared_ptr<const Dataset> dataset;
     int uses = 0;
