@@ -178,33 +178,90 @@ class FlagRestorer {
   std::vector<std::pair<std::string, std::string>> saved_;
 };
 
-// The row's flags as fit parses them from a command line (the same checks,
-// the same messages), over fit's defaults; each fit on one thread.
-Status RowSettings(const TextTable& manifest, const TextTable::Row& row, const Command& fit,
-                   Settings* flags) {
-  std::vector<std::string> arguments;
-  std::vector<std::string> names;
-  for (size_t j = 0; j < manifest.columns.size(); ++j) {
-    if (manifest.columns[j] == "id" || row.cells[j].empty()) continue;
-    arguments.push_back("--" + manifest.columns[j] + "=" + row.cells[j]);
-    names.push_back(FlagName(manifest.columns[j]));
+// The files a row names on its own (most rows of a programme differ only in
+// these), with where Settings holds each: a row's other cells are parsed
+// once for every row that has the same, and these set on a copy.
+struct RowFile {
+  const char* column;
+  std::string Settings::*value;
+};
+constexpr RowFile kRowFiles[] = {{"data", &Settings::data},
+                                 {"json", &Settings::json},
+                                 {"tir-out", &Settings::tir_out},
+                                 {"residuals", &Settings::residuals},
+                                 {"plot", &Settings::plot}};
+
+// A row's flags parsed from its cells other than its files, and whether
+// they parsed.
+struct ParsedCells {
+  Status status;
+  Settings flags;
+};
+
+// Parses a row's flags from its cells, once for each combination of the
+// cells that are not its files (kRowFiles), with fit's checks and messages.
+class RowParser {
+ public:
+  RowParser(const TextTable& manifest, const Command& fit) : manifest_(manifest), fit_(fit) {
+    file_columns_.assign(manifest.columns.size(), nullptr);
+    for (const RowFile& file : kRowFiles) {
+      const int j = ColumnOf(manifest, file.column);
+      if (j >= 0) file_columns_[static_cast<size_t>(j)] = &file;
+    }
   }
-  const std::string data = Cell(manifest, row, "data");
-  if (data.empty()) return Status::InvalidInput("data: empty (required)");
-  if (data == "-") {
-    return Status::InvalidInput("data: '-' (standard input) is not a batch row's file");
+
+  /// The row's flags as fit parses them from a command line (the same
+  /// checks, the same messages), over fit's defaults; each fit on one thread.
+  Status Parse(const TextTable::Row& row, Settings* flags) {
+    std::string key;  // the cells parsed, each after its column's index
+    for (size_t j = 0; j < manifest_.columns.size(); ++j) {
+      if (manifest_.columns[j] == "id" || file_columns_[j] != nullptr || row.cells[j].empty()) continue;
+      key += std::to_string(j) + '=' + row.cells[j] + '\0';
+    }
+    auto it = parsed_.find(key);
+    if (it == parsed_.end()) it = parsed_.emplace(key, ParseCells(row)).first;
+    if (!it->second.status.ok()) return it->second.status;
+    *flags = it->second.flags;
+    for (size_t j = 0; j < manifest_.columns.size(); ++j) {
+      if (file_columns_[j] != nullptr && !row.cells[j].empty()) {
+        (*flags).*(file_columns_[j]->value) = row.cells[j];
+      }
+    }
+    if (flags->data.empty()) return Status::InvalidInput("data: empty (required)");
+    if (flags->data == "-") {
+      return Status::InvalidInput("data: '-' (standard input) is not a batch row's file");
+    }
+    return CheckOutputsAreNotInputs(fit_, *flags);
   }
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  const FlagRestorer defaults(names);  // the next row starts from the defaults again
-  bool help = false;
-  Status status = ParseFlags(fit, static_cast<int>(argv.size()), argv.data(), 0, &help);
-  if (!status.ok()) return status;
-  *flags = Settings::FromFlags();
-  flags->threads = 1;
-  flags->progress = false;
-  return Status::Ok();
-}
+
+ private:
+  // ParseFlags of the row's cells that are not its files (empty cells are
+  // fit's defaults), then Settings; the flags are put back after.
+  ParsedCells ParseCells(const TextTable::Row& row) const {
+    std::vector<std::string> arguments;
+    std::vector<std::string> names;
+    for (size_t j = 0; j < manifest_.columns.size(); ++j) {
+      if (manifest_.columns[j] == "id" || file_columns_[j] != nullptr || row.cells[j].empty()) continue;
+      arguments.push_back("--" + manifest_.columns[j] + "=" + row.cells[j]);
+      names.push_back(FlagName(manifest_.columns[j]));
+    }
+    std::vector<char*> argv;
+    for (std::string& argument : arguments) argv.push_back(argument.data());
+    const FlagRestorer defaults(names);  // the next parse starts from the defaults again
+    ParsedCells parsed;
+    bool help = false;
+    parsed.status = ParseFlags(fit_, static_cast<int>(argv.size()), argv.data(), 0, &help);
+    parsed.flags = Settings::FromFlags();
+    parsed.flags.threads = 1;
+    parsed.flags.progress = false;
+    return parsed;
+  }
+
+  const TextTable& manifest_;
+  const Command& fit_;
+  std::vector<const RowFile*> file_columns_;  // per column: the file it names, or null
+  std::map<std::string, ParsedCells> parsed_;
+};
 
 // Whether `path` is a file with something in it (a file renamed into place
 // unsynced can be empty after the machine crashed before the batch's sync).
@@ -238,12 +295,13 @@ std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int sha
   jobs.reserve(manifest.rows.size() / static_cast<size_t>(shards) + 1);
   *resumed = 0;
   const int id_column = ColumnOf(manifest, "id");
+  RowParser parser(manifest, fit);
   for (size_t i = static_cast<size_t>(shard); i < manifest.rows.size();
        i += static_cast<size_t>(shards)) {
     Job job;
     job.row = &manifest.rows[i];
     job.result.id = CellAt(*job.row, id_column);
-    Status status = RowSettings(manifest, *job.row, fit, &job.flags);
+    Status status = parser.Parse(*job.row, &job.flags);
     if (!status.ok()) {
       job.result.exit_code = ExitCode(status);
       job.result.status = StatusOfExitCode(job.result.exit_code);

@@ -9,6 +9,8 @@
 
 #include <gflags/gflags.h>
 
+#include "settings.h"
+
 namespace tirefit::cli {
 namespace {
 
@@ -95,15 +97,28 @@ Status ResolveFlag(const Command& command, const std::string& argument, std::str
   return UnknownFlag(command, typed, *name);
 }
 
-// Flags that name a file the command reads, and a file it writes.
-constexpr const char* kInputFlags[] = {"data", "tir", "plan", "rig_run", "manifest"};
-constexpr const char* kOutputFlags[] = {"json", "out", "residuals", "tir_out", "summary"};
+// Flags that name a file the command reads, and a file it writes, with
+// where Settings holds each.
+struct FileFlagOf {
+  const char* name;
+  std::string Settings::*value;
+};
+constexpr FileFlagOf kInputFlags[] = {{"data", &Settings::data},
+                                      {"tir", &Settings::tir},
+                                      {"plan", &Settings::plan},
+                                      {"rig_run", &Settings::rig_run},
+                                      {"manifest", &Settings::manifest}};
+constexpr FileFlagOf kOutputFlags[] = {{"json", &Settings::json},
+                                       {"out", &Settings::out},
+                                       {"residuals", &Settings::residuals},
+                                       {"tir_out", &Settings::tir_out},
+                                       {"summary", &Settings::summary}};
 
-// The value of `command`'s flag `name`, "" when it takes none or it is unset.
-std::string FileFlag(const Command& command, const char* name) {
-  std::string value;  // the value alone: a flag's whole info copies its help too
-  if (!Takes(command, name) || !gflags::GetCommandLineOption(name, &value) || value == "-") return "";
-  return value;
+// The file `flag` names in `flags`, "" when `command` takes no such flag,
+// it is unset or it is standard input or output ("-").
+std::string FileOf(const Command& command, const Settings& flags, const FileFlagOf& flag) {
+  const std::string& value = flags.*flag.value;
+  return Takes(command, flag.name) && value != "-" ? value : "";
 }
 
 std::string Dashed(std::string name) {
@@ -115,23 +130,6 @@ bool SameFile(const std::string& a, const std::string& b) {
   struct stat first, second;
   return stat(a.c_str(), &first) == 0 && stat(b.c_str(), &second) == 0 &&
          first.st_dev == second.st_dev && first.st_ino == second.st_ino;
-}
-
-// Refuses an output that is one of the inputs: --json=run.csv with
-// --data=run.csv would replace the data with the report.
-Status CheckOutputsAreNotInputs(const Command& command) {
-  for (const char* output : kOutputFlags) {
-    const std::string written = FileFlag(command, output);
-    if (written.empty()) continue;
-    for (const char* input : kInputFlags) {
-      const std::string read = FileFlag(command, input);
-      if (!read.empty() && SameFile(written, read)) {
-        return Usage(command, Dashed(output) + "=" + written + " is the file " + Dashed(input) +
-                                  " reads; it would be overwritten");
-      }
-    }
-  }
-  return Status::Ok();
 }
 
 }  // namespace
@@ -175,7 +173,22 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
                    "invalid value '" + value + "' for " + typed + " (type " + info.type + ")");
     }
   }
-  return CheckOutputsAreNotInputs(command);
+  return CheckOutputsAreNotInputs(command, Settings::FromFlags());
+}
+
+Status CheckOutputsAreNotInputs(const Command& command, const Settings& flags) {
+  for (const FileFlagOf& output : kOutputFlags) {
+    const std::string written = FileOf(command, flags, output);
+    if (written.empty()) continue;
+    for (const FileFlagOf& input : kInputFlags) {
+      const std::string read = FileOf(command, flags, input);
+      if (!read.empty() && SameFile(written, read)) {
+        return Usage(command, Dashed(output.name) + "=" + written + " is the file " +
+                                  Dashed(input.name) + " reads; it would be overwritten");
+      }
+    }
+  }
+  return Status::Ok();
 }
 
 std::string CommandHelp(const Command& command) {

@@ -8,6 +8,7 @@
 
 namespace tirefit::cli {
 struct Run;
+struct Settings;
 }  // namespace tirefit::cli
 
 namespace tirefit::cli {
@@ -37,6 +38,12 @@ struct Command {
 /// kInvalidInput naming the flag as it was typed. Sets *help (and sets no
 /// flag) when --help is among the arguments.
 Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
+
+/// Refuses an output that is one of the inputs, the same file however
+/// spelt: --json=run.csv with --data=run.csv would replace the data with
+/// the report (kInvalidInput naming both flags). ParseFlags checks it of
+/// the flags it set.
+Status CheckOutputsAreNotInputs(const Command& command, const Settings& flags);
 
 /// The gflag a flag name stands for: "tir-out" is tir_out (a dash in a
 /// name is an underscore).
