@@ -244,6 +244,27 @@ TEST_F(BatchTest, ABadRowDoesNotStopTheOthers) {
       << result.out;
 }
 
+TEST_F(BatchTest, EachRowsFilesAreCheckedAgainstItsInputs) {
+  // Rows that differ only in their files share one parse of their other
+  // cells; each row's own files are still checked as fit checks them: row
+  // "self" would write the .tir it reads (an input error, as `tirefit fit`
+  // refuses it), row "copy" writes another file and fits.
+  const std::string tir = Path("mf61.tir");
+  WriteFile(tir, ReadFile(std::string(TIREFIT_DATASETS_DIR) + "/MagicFormula61_Paramerters.tir"));
+  const std::string run = std::string(TIREFIT_DATASETS_DIR) + "/mf61-rig-run.dat";
+  WriteFile(Path("tir.csv"), "id,data,tir,free,where,tir-out\n"
+                             "copy," + run + "," + tir + ",Fy0,\"ET:30..,SR:0..0\"," + Path("copy.tir") + "\n"
+                             "self," + run + "," + tir + ",Fy0,\"ET:30..,SR:0..0\"," + tir + "\n");
+  const Result result = Run({"batch", "--manifest=" + Path("tir.csv"), "--summary=" + Path("s.csv")});
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  const std::string csv = ReadFile(Path("s.csv"));
+  EXPECT_NE(csv.find("copy,ok,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("self,input-error,2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("tir.csv:3: fit: --tir-out=" + tir + " is the file --tir reads"), std::string::npos)
+      << csv;
+  EXPECT_TRUE(Exists(Path("copy.tir")));
+}
+
 TEST_F(BatchTest, AFailedFitIsExitCodeOne) {
   WriteFile(Path("m.csv"), "id,data,model,max-iterations,seeding,start\nshort," +
                                Path("run0.csv") + ",magic-trick,1,none,\"A=5,B=20,P=1.8\"\nfine," +
