@@ -56,6 +56,7 @@ add_library(tirefit
   src/util/json_text.cc
   src/util/numbers.cc
   src/util/split.cc
+  src/util/thread_pool.cc
   src/version.cc
 )
 add_library(tirefit::tirefit ALIAS tirefit)

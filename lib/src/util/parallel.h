@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <thread>
-#include <vector>
 
 namespace tirefit {
 
@@ -23,18 +23,25 @@ inline int ThreadsFor(int requested, int64_t work, int64_t min_work_per_thread) 
   return static_cast<int>(std::min<int64_t>(ResolveThreadCount(requested), useful));
 }
 
+/// Runs part(t) for t = 0..count−1 (count ≥ 2): t = 0 on the calling thread,
+/// the others on worker threads started once a process (thread_pool.cc), as
+/// many as the largest count asked for less one. While its parts run
+/// elsewhere the calling thread runs queued parts, its own or another
+/// caller's, so a part may itself run parts. Returns when all are done.
+void RunParts(int count, const std::function<void(int)>& part);
+
 /// Runs work(t, begin, end) for t = 0..T−1 over contiguous, nearly equal
 /// parts of [0, n), T = min(num_threads, n) (at least 1), thread 0 on the
-/// calling thread. Returns when all parts are done.
+/// calling thread, the others on RunParts' workers. Returns when all parts
+/// are done.
 template <typename Work>
 void ParallelFor(int num_threads, int64_t n, const Work& work) {
   const int threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(num_threads, n)));
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) {
-    workers.emplace_back([&work, t, n, threads] { work(t, n * t / threads, n * (t + 1) / threads); });
+  if (threads == 1) {
+    work(0, int64_t{0}, n);
+    return;
   }
-  work(0, int64_t{0}, n / threads);
-  for (std::thread& worker : workers) worker.join();
+  RunParts(threads, [&work, n, threads](int t) { work(t, n * t / threads, n * (t + 1) / threads); });
 }
 
 }  // namespace tirefit
