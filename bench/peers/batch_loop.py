@@ -61,6 +61,9 @@ def time_batch(tirefit, manifest, summary, threads):
     command = [tirefit, "batch", "--manifest=" + manifest, "--summary=" + summary, "--noprogress"]
     if threads:
         command.append("--threads=%d" % threads)
+    # The batch flushes its file system once at the end (syncfs): what the
+    # benchmark wrote before it is flushed first, untimed.
+    os.sync()
     begin = time.perf_counter()
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - begin
