@@ -179,17 +179,13 @@ class FlagRestorer {
 };
 
 // The files a row names on its own (most rows of a programme differ only in
-// these), with where Settings holds each: a row's other cells are parsed
-// once for every row that has the same, and these set on a copy.
-struct RowFile {
-  const char* column;
-  std::string Settings::*value;
-};
-constexpr RowFile kRowFiles[] = {{"data", &Settings::data},
-                                 {"json", &Settings::json},
-                                 {"tir-out", &Settings::tir_out},
-                                 {"residuals", &Settings::residuals},
-                                 {"plot", &Settings::plot}};
+// these): a row's other cells are parsed once for every row that has the
+// same, and these set on a copy.
+constexpr FileSetting kRowFiles[] = {{"data", &Settings::data},
+                                     {"json", &Settings::json},
+                                     {"tir_out", &Settings::tir_out},
+                                     {"residuals", &Settings::residuals},
+                                     {"plot", &Settings::plot}};
 
 // A row's flags parsed from its cells other than its files, and whether
 // they parsed.
@@ -204,8 +200,8 @@ class RowParser {
  public:
   RowParser(const TextTable& manifest, const Command& fit) : manifest_(manifest), fit_(fit) {
     file_columns_.assign(manifest.columns.size(), nullptr);
-    for (const RowFile& file : kRowFiles) {
-      const int j = ColumnOf(manifest, file.column);
+    for (const FileSetting& file : kRowFiles) {
+      const int j = ColumnOf(manifest, file.flag);
       if (j >= 0) file_columns_[static_cast<size_t>(j)] = &file;
     }
   }
@@ -259,7 +255,7 @@ class RowParser {
 
   const TextTable& manifest_;
   const Command& fit_;
-  std::vector<const RowFile*> file_columns_;  // per column: the file it names, or null
+  std::vector<const FileSetting*> file_columns_;  // per column: the file it names, or null
   std::map<std::string, ParsedCells> parsed_;
 };
 

@@ -97,18 +97,13 @@ Status ResolveFlag(const Command& command, const std::string& argument, std::str
   return UnknownFlag(command, typed, *name);
 }
 
-// Flags that name a file the command reads, and a file it writes, with
-// where Settings holds each.
-struct FileFlagOf {
-  const char* name;
-  std::string Settings::*value;
-};
-constexpr FileFlagOf kInputFlags[] = {{"data", &Settings::data},
+// Flags that name a file the command reads, and a file it writes.
+constexpr FileSetting kInputFlags[] = {{"data", &Settings::data},
                                       {"tir", &Settings::tir},
                                       {"plan", &Settings::plan},
                                       {"rig_run", &Settings::rig_run},
                                       {"manifest", &Settings::manifest}};
-constexpr FileFlagOf kOutputFlags[] = {{"json", &Settings::json},
+constexpr FileSetting kOutputFlags[] = {{"json", &Settings::json},
                                        {"out", &Settings::out},
                                        {"residuals", &Settings::residuals},
                                        {"tir_out", &Settings::tir_out},
@@ -116,9 +111,9 @@ constexpr FileFlagOf kOutputFlags[] = {{"json", &Settings::json},
 
 // The file `flag` names in `flags`, "" when `command` takes no such flag,
 // it is unset or it is standard input or output ("-").
-std::string FileOf(const Command& command, const Settings& flags, const FileFlagOf& flag) {
+std::string FileOf(const Command& command, const Settings& flags, const FileSetting& flag) {
   const std::string& value = flags.*flag.value;
-  return Takes(command, flag.name) && value != "-" ? value : "";
+  return Takes(command, flag.flag) && value != "-" ? value : "";
 }
 
 std::string Dashed(std::string name) {
@@ -177,14 +172,14 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
 }
 
 Status CheckOutputsAreNotInputs(const Command& command, const Settings& flags) {
-  for (const FileFlagOf& output : kOutputFlags) {
+  for (const FileSetting& output : kOutputFlags) {
     const std::string written = FileOf(command, flags, output);
     if (written.empty()) continue;
-    for (const FileFlagOf& input : kInputFlags) {
+    for (const FileSetting& input : kInputFlags) {
       const std::string read = FileOf(command, flags, input);
       if (!read.empty() && SameFile(written, read)) {
-        return Usage(command, Dashed(output.name) + "=" + written + " is the file " +
-                                  Dashed(input.name) + " reads; it would be overwritten");
+        return Usage(command, Dashed(output.flag) + "=" + written + " is the file " +
+                                  Dashed(input.flag) + " reads; it would be overwritten");
       }
     }
   }

@@ -62,6 +62,12 @@ struct Settings {
   static Settings FromFlags();
 };
 
+/// A flag that names a file, and the member of Settings that holds it.
+struct FileSetting {
+  const char* flag;  ///< underscores: "tir_out"
+  std::string Settings::*value;
+};
+
 }  // namespace tirefit::cli
 
 #endif  // TIREFIT_APPS_SETTINGS_H_

@@ -49,6 +49,30 @@ class SharedLibrary {
   bool kept_ = false;
 };
 
+/// A struct of function pointers found in the library `soname` by `find`
+/// (Find for each; true when all were found), looked up once when this is
+/// made, the library kept loaded when they all were. Made as a function's
+/// static, it loads the library the first time it is needed, once a process.
+template <typename Functions>
+class LoadedFunctions {
+ public:
+  LoadedFunctions(const char* soname, bool (*find)(SharedLibrary*, Functions*)) {
+    SharedLibrary library(soname, &error_);
+    if (find(&library, &functions_)) library.KeepOpen();
+  }
+
+  /// The functions, or null with `error` saying why they could not be
+  /// loaded.
+  const Functions* Get(std::string* error) const {
+    *error = error_;
+    return error_.empty() ? &functions_ : nullptr;
+  }
+
+ private:
+  Functions functions_;
+  std::string error_;  // "" when every function was found
+};
+
 }  // namespace tirefit
 
 #endif  // TIREFIT_SRC_UTIL_SHARED_LIBRARY_H_
