@@ -211,8 +211,7 @@ class RowParser {
   Status Parse(const TextTable::Row& row, Settings* flags) {
     std::string key;  // the cells parsed, each after its column's index
     for (size_t j = 0; j < manifest_.columns.size(); ++j) {
-      if (manifest_.columns[j] == "id" || file_columns_[j] != nullptr || row.cells[j].empty()) continue;
-      key += std::to_string(j) + '=' + row.cells[j] + '\0';
+      if (Parsed(row, j)) key += std::to_string(j) + '=' + row.cells[j] + '\0';
     }
     auto it = parsed_.find(key);
     if (it == parsed_.end()) it = parsed_.emplace(key, ParseCells(row)).first;
@@ -231,13 +230,19 @@ class RowParser {
   }
 
  private:
+  // Whether the row's cell j is one ParseCells parses: not the id, not a
+  // file of the row's own, not empty (fit's default).
+  bool Parsed(const TextTable::Row& row, size_t j) const {
+    return manifest_.columns[j] != "id" && file_columns_[j] == nullptr && !row.cells[j].empty();
+  }
+
   // ParseFlags of the row's cells that are not its files (empty cells are
   // fit's defaults), then Settings; the flags are put back after.
   ParsedCells ParseCells(const TextTable::Row& row) const {
     std::vector<std::string> arguments;
     std::vector<std::string> names;
     for (size_t j = 0; j < manifest_.columns.size(); ++j) {
-      if (manifest_.columns[j] == "id" || file_columns_[j] != nullptr || row.cells[j].empty()) continue;
+      if (!Parsed(row, j)) continue;
       arguments.push_back("--" + manifest_.columns[j] + "=" + row.cells[j]);
       names.push_back(FlagName(manifest_.columns[j]));
     }
