@@ -58,7 +58,8 @@ TEST_F(FileIoTest, WritesSeveralFiles) {
 TEST_F(FileIoTest, FilesWrittenToSyncLaterAreWholeAndSyncedOnceAfter) {
   // FileSync::kLater renames unsynced files into place: a reader sees them
   // whole at once; SyncFileSystems then flushes their file system (once
-  // for the two) and names a path it cannot open.
+  // for the two, through their folder) and names a path whose folder it
+  // cannot open.
   ASSERT_TRUE(WriteFileAtomically(Path("b.json"), "old").ok());
   const std::string big(size_t{3} << 20, 'x');
   ASSERT_TRUE(WriteFilesAtomically({{Path("a.tir"), big}, {Path("b.json"), "{}"}}, FileSync::kLater).ok());
@@ -67,9 +68,10 @@ TEST_F(FileIoTest, FilesWrittenToSyncLaterAreWholeAndSyncedOnceAfter) {
   EXPECT_EQ(Names(), (std::vector<std::string>{"a.tir", "b.json"}));
   EXPECT_TRUE(SyncFileSystems({Path("a.tir"), Path("b.json")}).ok());
   EXPECT_TRUE(SyncFileSystems({}).ok());
-  const Status status = SyncFileSystems({Path("a.tir"), Path("gone.json")});
+  const Status status = SyncFileSystems({Path("a.tir"), Path("gone/b.json")});
   EXPECT_EQ(status.code(), StatusCode::kIoError);
-  EXPECT_EQ(status.message(), Path("gone.json") + ": cannot sync: No such file or directory");
+  EXPECT_EQ(status.message(),
+            Path("gone/b.json") + ": cannot sync its folder: No such file or directory");
 }
 
 TEST_F(FileIoTest, WritesNoneWhenOneCannotBeWritten) {

@@ -50,12 +50,16 @@ int CreateTemporary(const std::string& path, std::string* temporary) {
 
 namespace {
 
+// The folder of `path`: "." for a bare name.
+std::string FolderOf(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
 // Makes a rename in the folder of `path` durable: best effort, as not every
 // file system lets a folder be synced.
 void SyncFolderOf(const std::string& path) {
-  const size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int fd = open(FolderOf(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
   fsync(fd);
   close(fd);
@@ -151,16 +155,21 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files, FileSync syn
 }
 
 Status SyncFileSystems(const std::vector<std::string>& paths) {
+  // Each folder opened once (a batch's rows mostly write into a few), each
+  // file system synced once.
+  std::set<std::string> folders;
   std::set<dev_t> synced;
   for (const std::string& path : paths) {
-    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return IoError(path, "cannot sync: " + ErrnoText());
+    const std::string folder = FolderOf(path);
+    if (!folders.insert(folder).second) continue;
+    const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return IoError(path, "cannot sync its folder: " + ErrnoText());
     struct stat info;
     bool ok = fstat(fd, &info) == 0;
     if (ok && synced.insert(info.st_dev).second) ok = syncfs(fd) == 0;
     const std::string error = ok ? "" : ErrnoText();
     close(fd);
-    if (!ok) return IoError(path, "cannot sync: " + error);
+    if (!ok) return IoError(path, "cannot sync its folder: " + error);
   }
   return Status::Ok();
 }

@@ -48,9 +48,10 @@ enum class FileSync {
 Status WriteFilesAtomically(const std::vector<FileContents>& files,
                             FileSync sync = FileSync::kEach);
 
-/// Flushes to disk the file systems that hold `paths` (syncfs, once per
-/// file system), making files written with FileSync::kLater durable.
-/// kIoError naming the first path whose file system cannot be synced.
+/// Flushes to disk the file systems that hold `paths` (syncfs through each
+/// path's folder, once per file system), making files written with
+/// FileSync::kLater durable. kIoError naming the first path whose folder
+/// cannot be opened or whose file system cannot be synced.
 Status SyncFileSystems(const std::vector<std::string>& paths);
 
 }  // namespace tirefit
