@@ -249,10 +249,10 @@ class RowParser {
     std::vector<char*> argv;
     for (std::string& argument : arguments) argv.push_back(argument.data());
     const FlagRestorer defaults(names);  // the next parse starts from the defaults again
-    ParsedCells parsed;
+    ParsedCells parsed{};  // flags zeroed: a failed parse leaves them unset
     bool help = false;
-    parsed.status = ParseFlags(fit_, static_cast<int>(argv.size()), argv.data(), 0, &help);
-    parsed.flags = Settings::FromFlags();
+    parsed.status =
+        ParseFlags(fit_, static_cast<int>(argv.size()), argv.data(), 0, &help, &parsed.flags);
     parsed.flags.threads = 1;
     parsed.flags.progress = false;
     return parsed;

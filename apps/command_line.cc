@@ -141,7 +141,8 @@ Status CheckFlagName(const Command& command, const std::string& name) {
                                             : UnknownFlag(command, "--" + name, underscored);
 }
 
-Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help) {
+Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help,
+                  Settings* settings) {
   *help = false;
   for (int i = first; i < argc; ++i) {
     const std::string argument = argv[i];
@@ -168,7 +169,8 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
                    "invalid value '" + value + "' for " + typed + " (type " + info.type + ")");
     }
   }
-  return CheckOutputsAreNotInputs(command, Settings::FromFlags());
+  *settings = Settings::FromFlags();
+  return CheckOutputsAreNotInputs(command, *settings);
 }
 
 Status CheckOutputsAreNotInputs(const Command& command, const Settings& flags) {

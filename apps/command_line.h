@@ -36,8 +36,11 @@ struct Command {
 /// "--noflag" (or "--no-flag") for booleans. Unknown flags, flags of other
 /// subcommands, positional arguments and unparsable values give
 /// kInvalidInput naming the flag as it was typed. Sets *help (and sets no
-/// flag) when --help is among the arguments.
-Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help);
+/// flag) when --help is among the arguments. When the flags parse, *settings
+/// holds their values (Settings::FromFlags) and has passed
+/// CheckOutputsAreNotInputs.
+Status ParseFlags(const Command& command, int argc, char** argv, int first, bool* help,
+                  Settings* settings);
 
 /// Refuses an output that is one of the inputs, the same file however
 /// spelt: --json=run.csv with --data=run.csv would replace the data with

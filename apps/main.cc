@@ -172,14 +172,14 @@ int Main(int argc, char** argv) {
   const Command* command = FindCommand(name);
   if (command == nullptr) return UnknownCommand(name);
   bool help = false;
-  Status status = ParseFlags(*command, argc, argv, 2, &help);
+  Settings settings{};
+  Status status = ParseFlags(*command, argc, argv, 2, &help, &settings);
   if (help) {
     std::fputs(CommandHelp(*command).c_str(), stdout);
     return 0;
   }
   Console console;
   if (!status.ok()) return console.Fail(status);
-  const Settings settings = Settings::FromFlags();
   return command->run(Run{settings, console});
 }
 
