@@ -107,6 +107,9 @@ DEFINE_bool(bounds, true,
             "keep fitted parameters within the model's bounds (--nobounds or --no-bounds: "
             "unbounded)");
 DEFINE_string(linear_solver, "dense-qr", "Ceres linear solver: dense-qr or dense-normal-cholesky");
+DEFINE_string(curvature, "full",
+              "the curvature of the solver's model: full (the Hessian, where the model's kernel has "
+              "it: the Magic Trick) or gauss-newton (JᵀJ)");
 DEFINE_int32(max_iterations, 500, "most Ceres iterations of the final fit (must be > 0)");
 DEFINE_int32(threads, 0, "most worker threads (0: every core)");
 DEFINE_bool(progress, true,

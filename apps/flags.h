@@ -37,6 +37,7 @@ DECLARE_string(bin_weights);
 DECLARE_string(channel_weights);
 DECLARE_bool(bounds);
 DECLARE_string(linear_solver);
+DECLARE_string(curvature);
 DECLARE_int32(max_iterations);
 DECLARE_int32(threads);
 DECLARE_bool(progress);

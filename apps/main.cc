@@ -27,8 +27,8 @@ namespace {
 #define TIREFIT_OUTPUT_FLAGS "json", "format"
 #define TIREFIT_CONDITIONING_FLAGS "where", "bin_tolerance", "points_per_bin"
 #define TIREFIT_FIGURE_FLAGS "residuals", "plot", "contour"
-#define TIREFIT_FIT_FLAGS "free", "fix", "channels", "bounds", "linear_solver", "max_iterations", \
-                          "loss", "loss_scale", "loss_layout", TIREFIT_WEIGHT_FLAGS
+#define TIREFIT_FIT_FLAGS "free", "fix", "channels", "bounds", "linear_solver", "curvature", \
+                          "max_iterations", "loss", "loss_scale", "loss_layout", TIREFIT_WEIGHT_FLAGS
 #define TIREFIT_WEIGHT_FLAGS "weights", "bin_weights", "channel_weights"
 
 const Command kCommands[] = {

@@ -249,6 +249,10 @@ Status MakeFitOptions(const Run& run, FitOptions* options) {
     return Status::InvalidInput("--linear_solver: '" + run.flags.linear_solver +
                                 "' is not dense-qr or dense-normal-cholesky");
   }
+  if (!StringToCurvature(run.flags.curvature, &options->curvature)) {
+    return Status::InvalidInput("--curvature: '" + run.flags.curvature +
+                                "' is not full or gauss-newton");
+  }
   options->max_iterations = run.flags.max_iterations;
   options->num_threads = run.flags.threads;
   if (run.flags.max_iterations <= 0) return Status::InvalidInput("--max_iterations: must be > 0");

@@ -38,6 +38,7 @@ Settings Settings::FromFlags() {
   s.channel_weights = FLAGS_channel_weights;
   s.bounds = FLAGS_bounds;
   s.linear_solver = FLAGS_linear_solver;
+  s.curvature = FLAGS_curvature;
   s.max_iterations = FLAGS_max_iterations;
   s.threads = FLAGS_threads;
   s.progress = FLAGS_progress;

@@ -43,6 +43,7 @@ struct Settings {
   std::string channel_weights;
   bool bounds;
   std::string linear_solver;
+  std::string curvature;
   int32_t max_iterations;
   int32_t threads;
   bool progress;

@@ -7,7 +7,8 @@
 // `/usr/bin/python3 bench/peers/reference_optimum.py`): scipy's
 // least_squares (lm and trf), curve_fit, then Gauss-Newton with long-double
 // residuals to a gradient of 1e-10. The scipy methods agree with these to
-// 4.5e-9 relative.
+// 4.5e-9 relative. Newton's method in 50-digit decimal arithmetic on the
+// same file agrees with them to 16 digits.
 
 #include <cmath>
 #include <memory>
@@ -32,6 +33,7 @@ double LogRelativeError(double actual, double expected) {
 struct Case {
   std::vector<double> start;
   LinearSolver solver;
+  Curvature curvature = Curvature::kFull;
 };
 
 class BeckmanRegression : public ::testing::TestWithParam<Case> {};
@@ -42,6 +44,7 @@ TEST_P(BeckmanRegression, ReachesTheCertifiedOptimum) {
   ASSERT_NE(objective, nullptr);
   FitOptions options;
   options.linear_solver = GetParam().solver;
+  options.curvature = GetParam().curvature;
   FitSummary summary;
   ASSERT_TRUE(Fit(*objective, GetParam().start, options, &summary).ok());
   EXPECT_TRUE(summary.converged) << summary.message;
@@ -72,7 +75,41 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{{9.625, 31.0, 2.375}, LinearSolver::kDenseNormalCholesky},
                       Case{{10.0, 30.0, 2.5}, LinearSolver::kDenseQr},
                       Case{{6.0, 20.0, 1.8}, LinearSolver::kDenseQr},
-                      Case{{14.0, 45.0, 3.5}, LinearSolver::kDenseNormalCholesky}));
+                      Case{{14.0, 45.0, 3.5}, LinearSolver::kDenseNormalCholesky},
+                      Case{{9.625, 31.0, 2.375}, LinearSolver::kDenseQr, Curvature::kGaussNewton},
+                      Case{{6.0, 20.0, 1.8}, LinearSolver::kDenseNormalCholesky,
+                           Curvature::kGaussNewton}));
+
+TEST(BeckmanCurvature, TheFullHessianConvergesInAThirdOfGaussNewtonsIterations) {
+  // The Magic Trick misses Beckman's curves by 293 N RMS: Gauss-Newton,
+  // which drops Σ r·∇²r, converges linearly there (about 0.25 an
+  // iteration), Newton's model quadratically. Measured: 4 against 11 from
+  // the grid's best cell, 4 against 12 from (10, 30, 2.5).
+  const TireData data = testing::BeckmanData();
+  const std::unique_ptr<Objective> objective = testing::MakeObjective(*FindModel("magic-trick"), data);
+  ASSERT_NE(objective, nullptr);
+  for (const std::vector<double>& start : {std::vector<double>{9.625, 31.0, 2.375},
+                                           std::vector<double>{10.0, 30.0, 2.5}}) {
+    FitOptions full;
+    FitOptions gauss_newton;
+    gauss_newton.curvature = Curvature::kGaussNewton;
+    FitSummary newton, gn;
+    ASSERT_TRUE(Fit(*objective, start, full, &newton).ok());
+    ASSERT_TRUE(Fit(*objective, start, gauss_newton, &gn).ok());
+    EXPECT_TRUE(newton.converged && gn.converged);
+    EXPECT_LE(newton.iterations, 5) << newton.message;
+    EXPECT_GE(gn.iterations, 10) << gn.message;
+    // The same optimum, to round-off of χ²; the standard errors are JᵀJ's
+    // for both.
+    EXPECT_NEAR(newton.chi2, gn.chi2, 1e-13 * gn.chi2);
+    ASSERT_EQ(newton.standard_errors.size(), 3u);
+    ASSERT_EQ(gn.standard_errors.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_GE(LogRelativeError(newton.parameters[i], kCertified[i]), 8.0) << "parameter " << i;
+      EXPECT_NEAR(newton.standard_errors[i], gn.standard_errors[i], 1e-7 * gn.standard_errors[i]);
+    }
+  }
+}
 
 }  // namespace
 }  // namespace tirefit

@@ -252,12 +252,14 @@ TEST_F(CliTest, EverySubcommandHelpListsItsFlags) {
   // The flag lists of main.cc's command table.
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
       {"compare", {"data", "model", "tir", "columns", "grid", "start", "free", "fix", "channels",
-                   "bounds", "linear_solver", "max_iterations", "threads", "progress", "json",
+                   "bounds", "linear_solver", "curvature", "max_iterations", "threads", "progress",
+                   "json",
                    "format"}},
       {"grid", {"data", "model", "tir", "columns", "grid", "start", "channels", "threads",
                 "progress", "json", "format"}},
       {"fit", {"data", "model", "tir", "columns", "start", "free", "fix", "channels", "bounds",
-               "linear_solver", "max_iterations", "seeding", "threads", "tir_out", "json",
+               "linear_solver", "curvature", "max_iterations", "seeding", "threads", "tir_out",
+               "json",
                "format"}},
       {"synth", {"model", "tir", "params", "ranges", "columns", "noise", "seed", "out"}},
   };
@@ -482,6 +484,8 @@ INSTANTIATE_TEST_SUITE_P(
         UsageError{"ChannelTwice", {"grid", "--channels=y,y"}, "--channels: channel 'y' given twice"},
         UsageError{"BadSeeding", {"fit", "--seeding=maybe"}, "--seeding: 'maybe'"},
         UsageError{"BadLinearSolver", {"fit", "--linear_solver=lu"}, "--linear_solver: 'lu'"},
+        UsageError{"BadCurvature", {"fit", "--curvature=newton"},
+                   "--curvature: 'newton' is not full or gauss-newton"},
         UsageError{"ZeroIterations", {"fit", "--max_iterations=0"}, "--max_iterations"},
         UsageError{"NegativeThreads", {"grid", "--threads=-1"}, "--threads"},
         UsageError{"SynthWithoutOut", {"synth"}, "--out: required"},

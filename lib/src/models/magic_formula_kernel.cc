@@ -280,8 +280,9 @@ Block MakeBlock(std::shared_ptr<const Columns> columns, int64_t begin, int n,
 
 bool MagicFormulaKernel::AddResidualBlocks(const Objective& objective,
                                            const std::vector<double>& params,
-                                           const BlockWeights& weights, double* free_values,
-                                           ceres::Problem* problem) const {
+                                           const BlockWeights& weights,
+                                           Curvature /*curvature: JᵀJ only*/,
+                                           double* free_values, ceres::Problem* problem) const {
   if (!Serves(objective)) return false;
   const std::shared_ptr<const Columns> columns =
       MakeColumns(objective, 0, objective.num_rows(), weights.sqrt_weights.get());

@@ -167,6 +167,10 @@ class BlockCost final : public ceres::CostFunction {
 // Rows [begin, begin + n) compressed to k + 1 residuals (see
 // compressed_block_cost.h), from normal equations summed without forming J.
 //
+// With Curvature::kFull the block stands for the full Hessian JᵀJ + S
+// (CompressFullHessian) where that is positive definite: the sums of S
+// cost a few multiplications a row beside its exp and log.
+//
 // Ceres' trust-region loop evaluates the cost alone at a trial point and,
 // when the step is taken, the Jacobian at that same point. The sums are
 // nearly free once a row's |A·x|^P is known (its exp and log are most of
@@ -177,9 +181,9 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
  public:
   NormalEquationsBlockCost(const ColumnSource& source,
                            std::shared_ptr<const std::vector<double>> sqrt_weights,
-                           BlockParameters parameters, int64_t begin, int n)
+                           BlockParameters parameters, int64_t begin, int n, Curvature curvature)
       : source_(source), sqrt_weights_(std::move(sqrt_weights)),
-        parameters_(std::move(parameters)), begin_(begin), n_(n) {
+        parameters_(std::move(parameters)), begin_(begin), n_(n), curvature_(curvature) {
     set_num_residuals(static_cast<int>(parameters_.free.size()) + 1);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(parameters_.free.size()));
   }
@@ -188,28 +192,38 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
                 double** jacobians) const override {
     const std::array<double, 3> p = parameters_.With(parameters[0]);
     const NormalEquations sums = SumsAt(p);
-    const int k = static_cast<int>(parameters_.free.size());
     // The compressed residuals with or without the Jacobian: a trial step's
     // cost is then rounded as the cost at the same point with the Jacobian
     // is, and Ceres' tolerance tests compare like with like.
-    Eigen::Matrix3d jtj;
-    jtj << sums.jtj[0], sums.jtj[1], sums.jtj[2], sums.jtj[1], sums.jtj[3], sums.jtj[4],
-        sums.jtj[2], sums.jtj[4], sums.jtj[5];
-    const Eigen::Vector3d jtr(sums.jtr[0], sums.jtr[1], sums.jtr[2]);
-    Eigen::MatrixXd free_jtj(k, k);
-    Eigen::VectorXd free_jtr(k);
-    for (int i = 0; i < k; ++i) {
-      free_jtr[i] = jtr[parameters_.free[static_cast<size_t>(i)]];
-      for (int j = 0; j < k; ++j) {
-        free_jtj(i, j) = jtj(parameters_.free[static_cast<size_t>(i)], parameters_.free[static_cast<size_t>(j)]);
-      }
+    const int k = static_cast<int>(parameters_.free.size());
+    const Eigen::MatrixXd jtj = FreeSubmatrix(sums.jtj);
+    Eigen::VectorXd jtr(k);
+    for (int i = 0; i < k; ++i) jtr[i] = sums.jtr[parameters_.free[static_cast<size_t>(i)]];
+    double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
+    if (curvature_ == Curvature::kFull) {
+      CompressFullHessian(jtj, FreeSubmatrix(sums.second_order), jtr, sums.rtr, residuals, jacobian);
+    } else {
+      CompressNormalEquations(jtj, jtr, sums.rtr, residuals, jacobian);
     }
-    CompressNormalEquations(free_jtj, free_jtr, sums.rtr, residuals,
-                            jacobians != nullptr ? jacobians[0] : nullptr);
     return true;
   }
 
  private:
+  // The free parameters' rows and columns of a symmetric 3 × 3 matrix held
+  // as its upper triangle (00, 01, 02, 11, 12, 22).
+  Eigen::MatrixXd FreeSubmatrix(const double (&upper)[6]) const {
+    static constexpr int kIndex[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    const std::vector<int>& free = parameters_.free;
+    const int k = static_cast<int>(free.size());
+    Eigen::MatrixXd m(k, k);
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) {
+        m(i, j) = upper[kIndex[free[static_cast<size_t>(i)]][free[static_cast<size_t>(j)]]];
+      }
+    }
+    return m;
+  }
+
   // The block's normal equations at (A, B, P), from the last call's when
   // they were at the same parameters.
   NormalEquations SumsAt(const std::array<double, 3>& p) const {
@@ -230,6 +244,7 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   BlockParameters parameters_;
   int64_t begin_;
   int n_;
+  Curvature curvature_;
   mutable std::mutex mutex_;  // Evaluate may be called from several threads
   mutable bool cached_ = false;
   mutable std::array<double, 3> cached_at_{};
@@ -392,8 +407,8 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid, const P
 
 bool MagicTrickKernel::AddResidualBlocks(const Objective& objective,
                                          const std::vector<double>& params,
-                                         const BlockWeights& weights, double* free_values,
-                                         ceres::Problem* problem) const {
+                                         const BlockWeights& weights, Curvature curvature,
+                                         double* free_values, ceres::Problem* problem) const {
   if (!Serves(objective)) return false;
   const ColumnSource source{&objective, load_scaled_, weights.sqrt_weights.get(),
                             objective.scales()[0]};
@@ -409,7 +424,8 @@ bool MagicTrickKernel::AddResidualBlocks(const Objective& objective,
     ceres::CostFunction* cost = options.compress_blocks && n > k + 1
                                     ? static_cast<ceres::CostFunction*>(
                                           new NormalEquationsBlockCost(
-                                              source, weights.sqrt_weights, parameters, begin, n))
+                                              source, weights.sqrt_weights, parameters, begin, n,
+                                              curvature))
                                     : new BlockCost(source, weights.sqrt_weights, parameters,
                                                     begin, n);
     problem->AddResidualBlock(cost, weights.loss, free_values);

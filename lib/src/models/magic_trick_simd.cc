@@ -26,23 +26,35 @@ __attribute__((simd("notinbranch"))) double log(double) noexcept;
 namespace tirefit {
 namespace {
 
+// One row's powers: ln|A·x|, t = |A·x|^P and 1/D, D = 1 + t.
+struct Terms {
+  double log_u, t, inverse_d;
+};
+
+inline Terms TermsOf(double abs_x, double abs_a, double p) {
+  const double u = abs_a * abs_x;
+  // ln|A·x| from the product itself: ln|A| + ln|x| would cancel where
+  // |A·x| ≈ 1 and lose the digits of ∂r/∂P.
+  const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
+  const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
+  return {log_u, t, 1.0 / (1.0 + t)};
+}
+
 // One row: its residual and the derivatives of r with respect to (A, B, P),
 // the formulas of magic_trick_kernel.h. Inlined into the SIMD loops.
 struct Row {
   double r, ja, jb, jp;
 };
 
+inline Row RowOf(const Terms& terms, double w, double y, double p_over_a, double b) {
+  const double g = w * terms.inverse_d;
+  const double bgt_over_d = b * g * terms.t * terms.inverse_d;
+  return {y - b * g, p_over_a * bgt_over_d, -g, bgt_over_d * terms.log_u};
+}
+
 inline Row EvaluateRow(double abs_x, double w, double y, double abs_a, double p_over_a, double b,
                        double p) {
-  const double u = abs_a * abs_x;
-  // ln|A·x| from the product itself: ln|A| + ln|x| would cancel where
-  // |A·x| ≈ 1 and lose the digits of ∂r/∂P.
-  const double log_u = log(u > 0.0 ? u : 1.0);  // 0 where u = 0
-  const double t = (u > 0.0 ? 1.0 : 0.0) * exp(p * log_u);
-  const double inverse_d = 1.0 / (1.0 + t);
-  const double g = w * inverse_d;
-  const double bgt_over_d = b * g * t * inverse_d;
-  return {y - b * g, p_over_a * bgt_over_d, -g, bgt_over_d * log_u};
+  return RowOf(TermsOf(abs_x, abs_a, p), w, y, p_over_a, b);
 }
 
 }  // namespace
@@ -73,10 +85,13 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
                                           int n, double a, double b, double p) {
   const double abs_a = std::fabs(a);
   const double p_over_a = a != 0.0 ? p / a : 0.0;
+  const double inverse_a = a != 0.0 ? 1.0 / a : 0.0;
   double aa = 0, ab = 0, ap = 0, bb = 0, bp = 0, pp = 0, ar = 0, br = 0, pr = 0, rr = 0;
-#pragma omp simd reduction(+ : aa, ab, ap, bb, bp, pp, ar, br, pr, rr)
+  double raa = 0, rab = 0, rap = 0, rbp = 0, rpp = 0;
+#pragma omp simd reduction(+ : aa, ab, ap, bb, bp, pp, ar, br, pr, rr, raa, rab, rap, rbp, rpp)
   for (int i = 0; i < n; ++i) {
-    const Row row = EvaluateRow(abs_x[i], w[i], y[i], abs_a, p_over_a, b, p);
+    const Terms terms = TermsOf(abs_x[i], abs_a, p);
+    const Row row = RowOf(terms, w[i], y[i], p_over_a, b);
     aa += row.ja * row.ja;
     ab += row.ja * row.jb;
     ap += row.ja * row.jp;
@@ -87,6 +102,18 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
     br += row.jb * row.r;
     pr += row.jp * row.r;
     rr += row.r * row.r;
+    // r·∂²r = −r·∂²F, with h = t/D² and k = t·(1 − t)/D³ (= t·dh/dt):
+    //   ∂²F/∂A² = −B·w·(P/A²)·(k·P − h)   ∂²F/∂A∂B = −w·h·P/A
+    //   ∂²F/∂A∂P = −(B·w/A)·(k·P·L + h)   ∂²F/∂B∂P = −w·h·L
+    //   ∂²F/∂P² = −B·w·k·L²               ∂²F/∂B² = 0,    L = ln|A·x|.
+    const double h = terms.t * terms.inverse_d * terms.inverse_d;
+    const double k = h * (1.0 - terms.t) * terms.inverse_d;
+    const double rw = row.r * w[i];
+    raa += rw * b * p_over_a * inverse_a * (k * p - h);
+    rab += rw * h * p_over_a;
+    rap += rw * b * inverse_a * (k * p * terms.log_u + h);
+    rbp += rw * h * terms.log_u;
+    rpp += rw * b * k * terms.log_u * terms.log_u;
   }
   NormalEquations out;
   out.jtj[0] = aa;
@@ -99,6 +126,11 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
   out.jtr[1] = br;
   out.jtr[2] = pr;
   out.rtr = rr;
+  out.second_order[0] = raa;
+  out.second_order[1] = rab;
+  out.second_order[2] = rap;
+  out.second_order[4] = rbp;
+  out.second_order[5] = rpp;
   return out;
 }
 

@@ -54,35 +54,37 @@ bool CompressedBlockCost::Evaluate(double const* const* parameters, double* resi
   return true;
 }
 
-void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
-                             double* residuals, double* jacobian) {
-  const int k = static_cast<int>(jtj.rows());
-  // Factor the equilibrated D⁻¹·JᵀJ·D⁻¹ (D² = diag JᵀJ): coefficients of
-  // very different sizes (a Magic Formula's stiffness and its shifts) would
-  // otherwise leave JᵀJ too ill-conditioned for Cholesky in doubles. Then
-  // R = R_s·D and c = R_s⁻ᵀ·D⁻¹·Jᵀr.
-  Eigen::VectorXd d(k);
-  for (int i = 0; i < k; ++i) d[i] = jtj(i, i) > 0.0 ? std::sqrt(jtj(i, i)) : 1.0;
-  const Eigen::MatrixXd scaled = d.cwiseInverse().asDiagonal() * jtj * d.cwiseInverse().asDiagonal();
-  const Eigen::VectorXd scaled_jtr = jtr.cwiseQuotient(d);
-  Eigen::MatrixXd r_factor = Eigen::MatrixXd::Zero(k, k);
-  Eigen::VectorXd c(k);
-  const Eigen::LLT<Eigen::MatrixXd> llt(scaled);
-  if (llt.info() == Eigen::Success) {
-    r_factor = llt.matrixU();
-    c = llt.matrixL().solve(scaled_jtr);
-  } else {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
-    const Eigen::VectorXd& lambda = eigen.eigenvalues();
-    const double cutoff = 1e-14 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
-    c.setZero();
-    for (int i = 0; i < k; ++i) {
-      if (lambda[i] <= cutoff) continue;
-      const double root = std::sqrt(lambda[i]);
-      r_factor.row(i) = root * eigen.eigenvectors().col(i).transpose();
-      c[i] = eigen.eigenvectors().col(i).dot(scaled_jtr) / root;
-    }
-  }
+namespace {
+
+// D with D² = diag(m) (1 where that is not > 0): the equilibration of m.
+Eigen::VectorXd EquilibrationOf(const Eigen::MatrixXd& m) {
+  Eigen::VectorXd d(m.rows());
+  for (int i = 0; i < m.rows(); ++i) d[i] = m(i, i) > 0.0 ? std::sqrt(m(i, i)) : 1.0;
+  return d;
+}
+
+// R_s with R_sᵀ·R_s = D⁻¹·m·D⁻¹ and c = R_s⁻ᵀ·D⁻¹·Jᵀr by Cholesky, or false
+// where m is not positive definite to working precision.
+bool FactorCholesky(const Eigen::MatrixXd& m, const Eigen::VectorXd& d, const Eigen::VectorXd& jtr,
+                    Eigen::MatrixXd* r_factor, Eigen::VectorXd* c) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal());
+  if (llt.info() != Eigen::Success) return false;
+  *r_factor = llt.matrixU();
+  *c = llt.matrixL().solve(jtr.cwiseQuotient(d));
+  return true;
+}
+
+// Whether D⁻¹·m·D⁻¹ is positive definite to working precision.
+bool PositiveDefinite(const Eigen::MatrixXd& m, const Eigen::VectorXd& d) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal());
+  return llt.info() == Eigen::Success;
+}
+
+// The k + 1 residuals (c, √max(0, rᵀr − ‖c‖²)) and, when `jacobian` is
+// not null, the row-major (k + 1) × k matrix [R_s·D; 0].
+void WriteCompressed(const Eigen::MatrixXd& r_factor, const Eigen::VectorXd& d,
+                     const Eigen::VectorXd& c, double rtr, double* residuals, double* jacobian) {
+  const int k = static_cast<int>(c.size());
   Eigen::Map<Eigen::VectorXd>(residuals, k) = c;
   residuals[k] = std::sqrt(std::max(0.0, rtr - c.squaredNorm()));
   if (jacobian != nullptr) {
@@ -90,6 +92,59 @@ void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& 
     compressed.setZero();
     compressed.topRows(k) = r_factor * d.asDiagonal();
   }
+}
+
+}  // namespace
+
+void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
+                             double* residuals, double* jacobian) {
+  const int k = static_cast<int>(jtj.rows());
+  // Factor the equilibrated D⁻¹·JᵀJ·D⁻¹ (D² = diag JᵀJ): coefficients of
+  // very different sizes (a Magic Formula's stiffness and its shifts) would
+  // otherwise leave JᵀJ too ill-conditioned for Cholesky in doubles. Then
+  // R = R_s·D and c = R_s⁻ᵀ·D⁻¹·Jᵀr.
+  const Eigen::VectorXd d = EquilibrationOf(jtj);
+  Eigen::MatrixXd r_factor = Eigen::MatrixXd::Zero(k, k);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(k);
+  if (!FactorCholesky(jtj, d, jtr, &r_factor, &c)) {
+    const Eigen::MatrixXd scaled = d.cwiseInverse().asDiagonal() * jtj * d.cwiseInverse().asDiagonal();
+    const Eigen::VectorXd scaled_jtr = jtr.cwiseQuotient(d);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();
+    const double cutoff = 1e-14 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
+    for (int i = 0; i < k; ++i) {
+      if (lambda[i] <= cutoff) continue;
+      const double root = std::sqrt(lambda[i]);
+      r_factor.row(i) = root * eigen.eigenvectors().col(i).transpose();
+      c[i] = eigen.eigenvectors().col(i).dot(scaled_jtr) / root;
+    }
+  }
+  WriteCompressed(r_factor, d, c, rtr, residuals, jacobian);
+}
+
+bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& second_order,
+                         const Eigen::VectorXd& jtr, double rtr, double* residuals,
+                         double* jacobian) {
+  const Eigen::MatrixXd hessian = jtj + second_order;
+  const Eigen::VectorXd d = EquilibrationOf(hessian);
+  Eigen::MatrixXd r_factor;
+  Eigen::VectorXd c;
+  // Newton's curvature only where it stays within a factor 2 of Gauss-
+  // Newton's in every direction, ½·JᵀJ < H < 2·JᵀJ (S a correction: the
+  // eigenvalues of (JᵀJ)⁻¹·S, whose largest magnitude is Gauss-Newton's
+  // linear rate of convergence, within (−½, 1)). Beyond, as along a valley
+  // of parameters the data hardly tell apart, S dominates, and Newton's
+  // steps are as short there as Gauss-Newton's are long. And ‖c‖² =
+  // (Jᵀr)ᵀ·H⁻¹·Jᵀr must not exceed rᵀr, or the block's cost would not be
+  // ½rᵀr.
+  if (!(hessian.diagonal().minCoeff() > 0.0) || !PositiveDefinite(hessian - 0.5 * jtj, d) ||
+      !PositiveDefinite(2.0 * jtj - hessian, d) || !FactorCholesky(hessian, d, jtr, &r_factor, &c) ||
+      !(c.squaredNorm() <= rtr)) {
+    CompressNormalEquations(jtj, jtr, rtr, residuals, jacobian);
+    return false;
+  }
+  WriteCompressed(r_factor, d, c, rtr, residuals, jacobian);
+  return true;
 }
 
 void AddBlock(ceres::CostFunction* cost, bool compress, double* params, ceres::Problem* problem,

@@ -52,6 +52,21 @@ class CompressedBlockCost final : public ceres::CostFunction {
 void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
                              double* residuals, double* jacobian);
 
+/// Newton's model of the block in the same form: R with RᵀR = H = JᵀJ + S,
+/// the Hessian of ½rᵀr (S = Σ r·∇²r, its second-order term), and c =
+/// R⁻ᵀ·Jᵀr, c_k = √(rᵀr − ‖c‖²). The block keeps its cost ½rᵀr and its
+/// gradient Jᵀr, and the Gauss-Newton model of the compressed block,
+/// ½‖c + R·δ‖² = ½rᵀr + (Jᵀr)ᵀ·δ + ½δᵀ·H·δ, is Newton's model of the rows: a
+/// step on it converges quadratically where the rows' residuals at the
+/// optimum are large (the model does not fit the data exactly), where the
+/// Gauss-Newton model, which drops S, converges only linearly. Used where H
+/// (equilibrated) is positive definite and ‖c‖² ≤ rᵀr; elsewhere (far from
+/// the optimum) the block is compressed as CompressNormalEquations does and
+/// false is returned.
+bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& second_order,
+                         const Eigen::VectorXd& jtr, double rtr, double* residuals,
+                         double* jacobian);
+
 /// Adds `cost` (one parameter block, `params`) to `problem`, compressed when
 /// `compress` is set and the block has more than k + 1 residuals, with
 /// `loss` (may be null; the problem owns it). Takes ownership of `cost`.

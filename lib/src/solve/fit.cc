@@ -294,9 +294,11 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
   const auto clock_start = std::chrono::steady_clock::now();
   std::vector<double> free_values = objective.FreeValues(start);
 
-  auto problem = std::make_unique<ceres::Problem>();
-  objective.AddResidualBlocks(start, free_values.data(), problem.get());
-  const std::vector<int> flat = WithoutSensitivity(problem.get(), &free_values);
+  // The sensitivities and the standard errors are those of JᵀJ; the solver
+  // may use the full Hessian (FitOptions::curvature).
+  auto gauss_newton = std::make_unique<ceres::Problem>();
+  objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get());
+  const std::vector<int> flat = WithoutSensitivity(gauss_newton.get(), &free_values);
   if (static_cast<int>(flat.size()) == k) {
     return Status::InvalidInput(objective.data().source +
                                 ": the data determine none of the free parameters");
@@ -310,9 +312,19 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
          "no sensitivity: the data do not vary what it acts on; held at its start"});
   }
   summary->num_free_parameters = k - static_cast<int>(flat.size());
-  Constrain(objective, flat, free_values.data(), problem.get());
+  Constrain(objective, flat, free_values.data(), gauss_newton.get());
+  // A problem on `free_values` for the solver, its rows reweighted by
+  // `reweighting` (empty: 1).
+  const auto solver_problem = [&](const std::vector<double>& reweighting) {
+    auto problem = std::make_unique<ceres::Problem>();
+    objective.AddResidualBlocks(start, free_values.data(), problem.get(), reweighting,
+                                options.curvature);
+    Constrain(objective, flat, free_values.data(), problem.get());
+    return problem;
+  };
 
   ceres::Solver::Summary ceres_summary;
+  auto problem = solver_problem({});
   ceres::Solve(SolverOptions(options, problem->NumResidualBlocks()), problem.get(), &ceres_summary);
   // Ceres' cost is ½χ² (½ Σ ρ with a per-row loss).
   summary->initial_chi2 = 2.0 * ceres_summary.initial_cost;
@@ -341,9 +353,7 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
       break;
     }
     reweighting = std::move(loss_sums.derivatives);
-    problem = std::make_unique<ceres::Problem>();
-    objective.AddResidualBlocks(start, free_values.data(), problem.get(), reweighting);
-    Constrain(objective, flat, free_values.data(), problem.get());
+    problem = solver_problem(reweighting);
     ceres::Solve(SolverOptions(options, problem->NumResidualBlocks()), problem.get(), &ceres_summary);
     ++summary->weighting.solves;
     summary->iterations += static_cast<int>(ceres_summary.iterations.size()) - 1;
@@ -384,7 +394,12 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
         chi2 += reweighting[i / per_row] * residuals[i] * residuals[i];
       }
     }
-    EstimateUncertainty(objective, problem.get(), chi2, summary);
+    if (!reweighting.empty()) {
+      gauss_newton = std::make_unique<ceres::Problem>();
+      objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get(), reweighting);
+      Constrain(objective, flat, free_values.data(), gauss_newton.get());
+    }
+    EstimateUncertainty(objective, gauss_newton.get(), chi2, summary);
     for (const Unidentifiable& flat_parameter : summary->unidentifiable) {
       if (!summary->standard_errors.empty()) {
         summary->standard_errors[static_cast<size_t>(flat_parameter.parameter)] = std::nan("");

@@ -25,6 +25,11 @@ bool StringToLinearSolver(const std::string& text, LinearSolver* solver);
 /// (channels, free parameters, bounds, residual layout) is the Objective's.
 struct FitOptions {
   LinearSolver linear_solver = LinearSolver::kDenseQr;
+  /// The curvature the solver's model uses (objective.h): the full Hessian
+  /// where the model's kernel has it (the Magic Trick: a fit to rig data
+  /// takes 3 to 5 iterations instead of 11 to 25), else JᵀJ. The standard
+  /// errors and the sensitivity check always use JᵀJ.
+  Curvature curvature = Curvature::kFull;
   int max_iterations = 500;
   /// Ceres' tolerances. Its defaults (function 1e-6, gradient 1e-10,
   /// parameter 1e-8) stop several significant digits short of the optimum

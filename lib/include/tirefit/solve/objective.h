@@ -30,6 +30,24 @@ enum class Derivatives {
   kAutomatic,
 };
 
+/// What a compressed residual block (ResidualOptions::compress_blocks) gives
+/// Ceres for the curvature of its rows' ½Σr².
+enum class Curvature {
+  /// JᵀJ: Gauss-Newton's model, which drops Σ r·∇²r. It converges linearly
+  /// where the residuals at the optimum are large (a model that does not fit
+  /// the data exactly, as on most rig data); the standard errors use it.
+  kGaussNewton,
+  /// JᵀJ + Σ r·∇²r, the full Hessian, where the model's kernel has the
+  /// second derivatives (the Magic Trick's) and that Hessian is positive
+  /// definite (compressed_block_cost.h, CompressFullHessian): Newton's model,
+  /// which converges quadratically near the optimum; JᵀJ elsewhere.
+  kFull,
+};
+
+const char* CurvatureToString(Curvature curvature);
+/// Accepts "full" and "gauss-newton"; false for anything else.
+bool StringToCurvature(const std::string& text, Curvature* curvature);
+
 /// How an objective lays its residuals out for Ceres.
 struct ResidualOptions {
   /// Rows per residual block: one block per row costs an order of magnitude
@@ -152,10 +170,10 @@ class Objective {
   /// nothing when no parameter is free. Row r's residuals carry √(w_r·u_r),
   /// u_r = reweighting[r] (the robust reweighting of RobustLayout::
   /// kReweighted; empty: 1); with RobustLayout::kPerRowLoss every block (one
-  /// row) carries the loss.
+  /// row) carries the loss. Compressed blocks stand for `curvature`.
   void AddResidualBlocks(const std::vector<double>& params, double* free_values,
-                         ceres::Problem* problem,
-                         const std::vector<double>& reweighting = {}) const;
+                         ceres::Problem* problem, const std::vector<double>& reweighting = {},
+                         Curvature curvature = Curvature::kGaussNewton) const;
 
   /// Rows [begin, end) as a block spec, the other parameters at `params`.
   ResidualBlockSpec Block(int64_t begin, int64_t end, const std::vector<double>& params) const;
