@@ -118,9 +118,10 @@ std::vector<double> ResidualsOnly(const Objective& objective, const std::vector<
 
 TEST(CompressedBlockCost, WithoutAJacobianTheSameNormPerBlock) {
   // A block of 50 rows evaluated without a Jacobian is (‖r‖, 0, ..., 0)
-  // for the auto-diff path and (R⁻ᵀ·Jᵀr, √(rᵀr − ‖R⁻ᵀ·Jᵀr‖²)) for the
-  // kernel's normal equations: either way k + 1 numbers of the norm of the
-  // block's 50 residuals, so the cost of a trial step is the full one.
+  // for the auto-diff path, and the kernel's one block of all rows (its
+  // normal equations summed in chunks of 50) is (R⁻ᵀ·Jᵀr, √(rᵀr −
+  // ‖R⁻ᵀ·Jᵀr‖²)): either way k + 1 numbers of the norm of the block's
+  // residuals, so the cost of a trial step is the full one.
   struct Case {
     const char* model;
     Derivatives derivatives;
@@ -140,8 +141,10 @@ TEST(CompressedBlockCost, WithoutAJacobianTheSameNormPerBlock) {
     const std::vector<double> compressed = ResidualsOnly(*packed, c.params, &compressed_cost);
     const size_t k = plain->free_parameters().size();
     ASSERT_EQ(full.size(), 336u);
-    // 336 rows: 6 blocks of 50 compressed to k + 1, and a last of 36.
-    ASSERT_EQ(compressed.size(), 7 * (k + 1));
+    // 336 rows: 6 blocks of 50 compressed to k + 1, and a last of 36; the
+    // kernel's one block.
+    const size_t blocks = c.derivatives == Derivatives::kAnalytic ? 1 : 7;
+    ASSERT_EQ(compressed.size(), blocks * (k + 1));
     EXPECT_NEAR(compressed_cost, full_cost, 1e-12 * full_cost);
     // The residuals themselves are y − F: the formula's own on the auto-diff
     // path, the kernel's SIMD arithmetic (to 1e-12, magic_trick_kernel_test)
@@ -155,8 +158,8 @@ TEST(CompressedBlockCost, WithoutAJacobianTheSameNormPerBlock) {
         EXPECT_NEAR(full[i], formula[i], 1e-12 * std::max(1.0, std::abs(formula[i]))) << "row " << i;
       }
     }
-    for (size_t b = 0; b < 7; ++b) {
-      const size_t rows = b < 6 ? 50 : 36;
+    for (size_t b = 0; b < blocks; ++b) {
+      const size_t rows = blocks == 1 ? 336 : b < 6 ? 50 : 36;
       const double block_norm =
           Eigen::Map<const Eigen::VectorXd>(full.data() + 50 * b, static_cast<Eigen::Index>(rows)).norm();
       const double compressed_norm = Eigen::Map<const Eigen::VectorXd>(
@@ -262,29 +265,73 @@ TEST(CompressedBlockCost, KernelBlocksReuseTheirSumsOnlyAtTheSameParameters) {
 }
 
 TEST(CompressedBlockCost, ShortBlocksStayUncompressed) {
-  // 336 rows in blocks of 50 leave a last block of 36; with blocks of 4 rows
-  // (not more than k + 1 = 4 residuals) nothing is compressed.
+  // Auto-diff: 336 rows in blocks of 50 leave a last block of 36; with
+  // blocks of 4 rows (not more than k + 1 = 4 residuals) nothing is
+  // compressed.
   const Model& model = *FindModel("magic-trick");
   const TireData data = testing::BeckmanData();
   const std::vector<double> params = {9.625, 31.0, 2.375};
-  for (Derivatives derivatives : {Derivatives::kAnalytic, Derivatives::kAutomatic}) {
-    ObjectiveOptions options;
-    options.residuals.derivatives = derivatives;
-    options.residuals.rows_per_block = 4;
-    const std::unique_ptr<Objective> small = MakeObjective(model, data, options);
-    options.residuals.rows_per_block = 50;
-    const std::unique_ptr<Objective> large = MakeObjective(model, data, options);
-    ASSERT_TRUE(small && large);
-    std::vector<double> free_small = small->FreeValues(params);
+  ObjectiveOptions options;
+  options.residuals.derivatives = Derivatives::kAutomatic;
+  options.residuals.rows_per_block = 4;
+  const std::unique_ptr<Objective> small = MakeObjective(model, data, options);
+  options.residuals.rows_per_block = 50;
+  const std::unique_ptr<Objective> large = MakeObjective(model, data, options);
+  ASSERT_TRUE(small && large);
+  std::vector<double> free_small = small->FreeValues(params);
+  ceres::Problem problem;
+  small->AddResidualBlocks(params, free_small.data(), &problem);
+  EXPECT_EQ(problem.NumResiduals(), 336);
+  EXPECT_EQ(problem.NumResidualBlocks(), 84);
+  std::vector<double> free_large = large->FreeValues(params);
+  ceres::Problem compressed;
+  large->AddResidualBlocks(params, free_large.data(), &compressed);
+  EXPECT_EQ(compressed.NumResiduals(), 7 * 4);
+}
+
+TEST(CompressedBlockCost, KernelRowsAreOneBlockSummedInChunksInRowOrder) {
+  // The kernel compresses all rows into one block of k + 1 residuals,
+  // whatever rows_per_block (the chunk of its sums), and its sums do not
+  // depend on the threads: chunks of 4 rows (84 of them) summed on 1 or 2
+  // threads give the same bits. Rows no more than k + 1 stay uncompressed.
+  const Model& model = *FindModel("magic-trick");
+  const TireData data = testing::BeckmanData();
+  const std::vector<double> params = {9.6, 30.8, 2.38};
+  ObjectiveOptions options;
+  options.residuals.rows_per_block = 4;
+  const std::unique_ptr<Objective> chunked = MakeObjective(model, data, options);
+  ASSERT_NE(chunked, nullptr);
+  std::vector<std::vector<double>> residuals;
+  std::vector<std::vector<double>> jacobians;
+  for (int threads : {1, 2}) {
+    std::vector<double> free_values = chunked->FreeValues(params);
     ceres::Problem problem;
-    small->AddResidualBlocks(params, free_small.data(), &problem);
-    EXPECT_EQ(problem.NumResiduals(), 336);
-    EXPECT_EQ(problem.NumResidualBlocks(), 84);
-    std::vector<double> free_large = large->FreeValues(params);
-    ceres::Problem compressed;
-    large->AddResidualBlocks(params, free_large.data(), &compressed);
-    EXPECT_EQ(compressed.NumResiduals(), 7 * 4);
+    BlockOptions blocks;
+    blocks.num_threads = threads;
+    chunked->AddResidualBlocks(params, free_values.data(), &problem, blocks);
+    EXPECT_EQ(problem.NumResidualBlocks(), 1);
+    EXPECT_EQ(problem.NumResiduals(), 4);
+    const Values values = EvaluateAt(&problem, true);
+    residuals.push_back(values.residuals);
+    jacobians.push_back(values.jacobian);
   }
+  EXPECT_EQ(residuals[0], residuals[1]);
+  EXPECT_EQ(jacobians[0], jacobians[1]);
+
+  const TireData four = testing::HandMadeData({{0.05, 0.1, 0.15, 0.2}, {3000, 3000, 4000, 4000}},
+                                              {{900, 1500, 2300, 2600}});
+  const std::unique_ptr<Objective> tiny = MakeObjective(model, four);
+  ASSERT_NE(tiny, nullptr);
+  std::vector<double> free_values = tiny->FreeValues(params);
+  ceres::Problem problem;
+  tiny->AddResidualBlocks(params, free_values.data(), &problem);
+  EXPECT_EQ(problem.NumResiduals(), 4);
+  double cost = 0.0;
+  std::vector<double> r;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &r, nullptr, nullptr);
+  const std::vector<double> rows = tiny->Residuals(params);
+  ASSERT_EQ(r.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(r[i], rows[i], 1e-12 * std::abs(rows[i]));
 }
 
 }  // namespace

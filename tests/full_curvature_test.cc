@@ -177,7 +177,9 @@ TEST(FullCurvature, KernelBlocksCarryTheHessianOfTheFormula) {
     SCOPED_TRACE(CurvatureToString(curvature));
     std::vector<double> free_values = objective->FreeValues(params);
     ceres::Problem problem;
-    objective->AddResidualBlocks(params, free_values.data(), &problem, {}, curvature);
+    BlockOptions blocks;
+    blocks.curvature = curvature;
+    objective->AddResidualBlocks(params, free_values.data(), &problem, blocks);
     double cost = 0.0;
     std::vector<double> gradient;
     ceres::CRSMatrix jacobian;

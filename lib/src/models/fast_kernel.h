@@ -36,12 +36,13 @@ class FastKernel {
 
   /// Adds the objective's residual blocks with analytic Jacobians on the
   /// parameter block `free_values`, the other parameters at `params`, each
-  /// row weighted and each block given the loss of `weights`, compressed
-  /// blocks standing for `curvature` where the kernel has the second
-  /// derivatives (else for JᵀJ). Returns false (and adds nothing) when it
-  /// cannot serve the objective.
+  /// row weighted and each block given the loss of `weights` (which hold
+  /// options.reweighting already), compressed blocks standing for
+  /// options.curvature where the kernel has the second derivatives (else
+  /// for JᵀJ). Returns false (and adds nothing) when it cannot serve the
+  /// objective.
   virtual bool AddResidualBlocks(const Objective& objective, const std::vector<double>& params,
-                                 const BlockWeights& weights, Curvature curvature,
+                                 const BlockWeights& weights, const BlockOptions& options,
                                  double* free_values, ceres::Problem* problem) const = 0;
 
   /// Searches the grid exploiting the model's structure. Fills

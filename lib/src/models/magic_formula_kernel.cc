@@ -281,7 +281,7 @@ Block MakeBlock(std::shared_ptr<const Columns> columns, int64_t begin, int n,
 bool MagicFormulaKernel::AddResidualBlocks(const Objective& objective,
                                            const std::vector<double>& params,
                                            const BlockWeights& weights,
-                                           Curvature /*curvature: JᵀJ only*/,
+                                           const BlockOptions& /*JᵀJ only, Ceres' threads*/,
                                            double* free_values, ceres::Problem* problem) const {
   if (!Serves(objective)) return false;
   const std::shared_ptr<const Columns> columns =

@@ -22,8 +22,8 @@ class MagicFormulaKernel final : public FastKernel {
       : mf52_(version == MagicFormulaVersion::kMf52), fz_nominal_(fz_nominal) {}
 
   bool AddResidualBlocks(const Objective& objective, const std::vector<double>& params,
-                         const BlockWeights& weights, Curvature curvature, double* free_values,
-                         ceres::Problem* problem) const override;
+                         const BlockWeights& weights, const BlockOptions& options,
+                         double* free_values, ceres::Problem* problem) const override;
   bool Residuals(const Objective& objective, const double* params, int64_t begin, int64_t end,
                  double* residuals) const override;
 

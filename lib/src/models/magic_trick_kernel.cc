@@ -164,12 +164,28 @@ class BlockCost final : public ceres::CostFunction {
   int64_t begin_;
 };
 
-// Rows [begin, begin + n) compressed to k + 1 residuals (see
-// compressed_block_cost.h), from normal equations summed without forming J.
-//
-// With Curvature::kFull the block stands for the full Hessian JᵀJ + S
-// (CompressFullHessian) where that is positive definite: the sums of S
-// cost a few multiplications a row beside its exp and log.
+// The sums of two sets of rows.
+NormalEquations Add(const NormalEquations& a, const NormalEquations& b) {
+  NormalEquations sum = a;
+  for (int i = 0; i < 6; ++i) {
+    sum.jtj[i] += b.jtj[i];
+    sum.second_order[i] += b.second_order[i];
+  }
+  for (int i = 0; i < 3; ++i) sum.jtr[i] += b.jtr[i];
+  sum.rtr += b.rtr;
+  return sum;
+}
+
+// All rows compressed to k + 1 residuals (see compressed_block_cost.h), from
+// normal equations summed without forming J: one block, whatever the rows,
+// summed in chunks of `chunk` rows on up to `num_threads` threads, the
+// chunks' sums added in row order (so that the result does not depend on
+// the threads). One block also makes the curvature a decision about all
+// rows: with Curvature::kFull the block stands for the full Hessian JᵀJ + S
+// (CompressFullHessian) where that is within a factor 2 of JᵀJ, while a
+// block of a narrow range of slips has an almost singular JᵀJ of its own
+// and would fall outside. The sums of S cost a dozen multiplications a row
+// beside its exp and log, summed only then.
 //
 // Ceres' trust-region loop evaluates the cost alone at a trial point and,
 // when the step is taken, the Jacobian at that same point. The sums are
@@ -181,9 +197,11 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
  public:
   NormalEquationsBlockCost(const ColumnSource& source,
                            std::shared_ptr<const std::vector<double>> sqrt_weights,
-                           BlockParameters parameters, int64_t begin, int n, Curvature curvature)
+                           BlockParameters parameters, int64_t chunk, Curvature curvature,
+                           int num_threads)
       : source_(source), sqrt_weights_(std::move(sqrt_weights)),
-        parameters_(std::move(parameters)), begin_(begin), n_(n), curvature_(curvature) {
+        parameters_(std::move(parameters)), chunk_(chunk), curvature_(curvature),
+        num_threads_(num_threads) {
     set_num_residuals(static_cast<int>(parameters_.free.size()) + 1);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(parameters_.free.size()));
   }
@@ -224,16 +242,29 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
     return m;
   }
 
-  // The block's normal equations at (A, B, P), from the last call's when
-  // they were at the same parameters.
+  // The rows' normal equations at (A, B, P), from the last call's when they
+  // were at the same parameters.
   NormalEquations SumsAt(const std::array<double, 3>& p) const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (cached_ && p == cached_at_) return cached_sums_;
-    Columns* columns = ThreadColumns();
-    source_.Fill(begin_, begin_ + n_, false, columns);
-    cached_sums_ =
-        MagicTrickNormalEquations(columns->abs_x.data(), columns->w.data(), columns->y, n_,
-                                  p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
+    const int64_t n_rows = source_.objective->num_rows();
+    const int64_t n_chunks = (n_rows + chunk_ - 1) / chunk_;
+    const auto sum = curvature_ == Curvature::kFull ? MagicTrickNewtonEquations
+                                                    : MagicTrickNormalEquations;
+    std::vector<NormalEquations> partial(static_cast<size_t>(n_chunks));
+    ParallelFor(ThreadsFor(num_threads_, n_chunks, 1), n_chunks, [&](int, int64_t from, int64_t to) {
+      Columns* columns = ThreadColumns();
+      for (int64_t c = from; c < to; ++c) {
+        const int64_t begin = c * chunk_;
+        const int64_t end = std::min(begin + chunk_, n_rows);
+        source_.Fill(begin, end, false, columns);
+        partial[static_cast<size_t>(c)] =
+            sum(columns->abs_x.data(), columns->w.data(), columns->y, static_cast<int>(end - begin),
+                p[MagicTrick::kA], p[MagicTrick::kB], p[MagicTrick::kP]);
+      }
+    });
+    cached_sums_ = partial[0];
+    for (size_t c = 1; c < partial.size(); ++c) cached_sums_ = Add(cached_sums_, partial[c]);
     cached_at_ = p;
     cached_ = true;
     return cached_sums_;
@@ -242,9 +273,9 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
   ColumnSource source_;
   std::shared_ptr<const std::vector<double>> sqrt_weights_;  // what source_ points at
   BlockParameters parameters_;
-  int64_t begin_;
-  int n_;
+  int64_t chunk_;
   Curvature curvature_;
+  int num_threads_;
   mutable std::mutex mutex_;  // Evaluate may be called from several threads
   mutable bool cached_ = false;
   mutable std::array<double, 3> cached_at_{};
@@ -407,28 +438,30 @@ void ScanCells(const GridSearchOptions& options, const GridValues& grid, const P
 
 bool MagicTrickKernel::AddResidualBlocks(const Objective& objective,
                                          const std::vector<double>& params,
-                                         const BlockWeights& weights, Curvature curvature,
-                                         double* free_values, ceres::Problem* problem) const {
+                                         const BlockWeights& weights,
+                                         const BlockOptions& options, double* free_values,
+                                         ceres::Problem* problem) const {
   if (!Serves(objective)) return false;
   const ColumnSource source{&objective, load_scaled_, weights.sqrt_weights.get(),
                             objective.scales()[0]};
   BlockParameters parameters;
   for (size_t i = 0; i < 3; ++i) parameters.values[i] = params[i];
   parameters.free = objective.free_parameters();
-  const ResidualOptions& options = objective.options().residuals;
+  const ResidualOptions& layout = objective.options().residuals;
   const int64_t n_rows = objective.num_rows();
   const int k = static_cast<int>(parameters.free.size());
-  for (int64_t begin = 0; begin < n_rows; begin += options.rows_per_block) {
-    const int n = static_cast<int>(std::min<int64_t>(options.rows_per_block, n_rows - begin));
-    // A block of k + 1 rows or fewer gains nothing from compression.
-    ceres::CostFunction* cost = options.compress_blocks && n > k + 1
-                                    ? static_cast<ceres::CostFunction*>(
-                                          new NormalEquationsBlockCost(
-                                              source, weights.sqrt_weights, parameters, begin, n,
-                                              curvature))
-                                    : new BlockCost(source, weights.sqrt_weights, parameters,
-                                                    begin, n);
-    problem->AddResidualBlock(cost, weights.loss, free_values);
+  // k + 1 rows or fewer gain nothing from compression.
+  if (layout.compress_blocks && n_rows > k + 1) {
+    problem->AddResidualBlock(
+        new NormalEquationsBlockCost(source, weights.sqrt_weights, parameters,
+                                     layout.rows_per_block, options.curvature, options.num_threads),
+        weights.loss, free_values);
+    return true;
+  }
+  for (int64_t begin = 0; begin < n_rows; begin += layout.rows_per_block) {
+    const int n = static_cast<int>(std::min<int64_t>(layout.rows_per_block, n_rows - begin));
+    problem->AddResidualBlock(new BlockCost(source, weights.sqrt_weights, parameters, begin, n),
+                              weights.loss, free_values);
   }
   return true;
 }

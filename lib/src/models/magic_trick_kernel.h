@@ -26,8 +26,8 @@ class MagicTrickKernel final : public FastKernel {
   /// Serves objectives of the one channel, at any scale and row weights
   /// (folded into the columns of w and y).
   bool AddResidualBlocks(const Objective& objective, const std::vector<double>& params,
-                         const BlockWeights& weights, Curvature curvature, double* free_values,
-                         ceres::Problem* problem) const override;
+                         const BlockWeights& weights, const BlockOptions& options,
+                         double* free_values, ceres::Problem* problem) const override;
   bool SearchGrid(const Objective& objective, const GridSearchOptions& options, int num_threads,
                   GridSearchSummary* summary) const override;
   /// Serves objectives of the one channel, at any scale.

@@ -80,9 +80,14 @@ void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, 
   }
 }
 
-TIREFIT_SIMD_CLONES
-NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, const double* y,
-                                          int n, double a, double b, double p) {
+namespace {
+
+// The normal equations of the rows, and with kSecondOrder S too. Inlined
+// into each SIMD clone of its two callers.
+template <bool kSecondOrder>
+__attribute__((always_inline)) inline NormalEquations SumRows(const double* abs_x, const double* w,
+                                                              const double* y, int n, double a,
+                                                              double b, double p) {
   const double abs_a = std::fabs(a);
   const double p_over_a = a != 0.0 ? p / a : 0.0;
   const double inverse_a = a != 0.0 ? 1.0 / a : 0.0;
@@ -102,18 +107,20 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
     br += row.jb * row.r;
     pr += row.jp * row.r;
     rr += row.r * row.r;
-    // r·∂²r = −r·∂²F, with h = t/D² and k = t·(1 − t)/D³ (= t·dh/dt):
-    //   ∂²F/∂A² = −B·w·(P/A²)·(k·P − h)   ∂²F/∂A∂B = −w·h·P/A
-    //   ∂²F/∂A∂P = −(B·w/A)·(k·P·L + h)   ∂²F/∂B∂P = −w·h·L
-    //   ∂²F/∂P² = −B·w·k·L²               ∂²F/∂B² = 0,    L = ln|A·x|.
-    const double h = terms.t * terms.inverse_d * terms.inverse_d;
-    const double k = h * (1.0 - terms.t) * terms.inverse_d;
-    const double rw = row.r * w[i];
-    raa += rw * b * p_over_a * inverse_a * (k * p - h);
-    rab += rw * h * p_over_a;
-    rap += rw * b * inverse_a * (k * p * terms.log_u + h);
-    rbp += rw * h * terms.log_u;
-    rpp += rw * b * k * terms.log_u * terms.log_u;
+    if constexpr (kSecondOrder) {
+      // r·∂²r = −r·∂²F, with h = t/D² and k = t·(1 − t)/D³ (= t·dh/dt):
+      //   ∂²F/∂A² = −B·w·(P/A²)·(k·P − h)   ∂²F/∂A∂B = −w·h·P/A
+      //   ∂²F/∂A∂P = −(B·w/A)·(k·P·L + h)   ∂²F/∂B∂P = −w·h·L
+      //   ∂²F/∂P² = −B·w·k·L²               ∂²F/∂B² = 0,    L = ln|A·x|.
+      const double h = terms.t * terms.inverse_d * terms.inverse_d;
+      const double k = h * (1.0 - terms.t) * terms.inverse_d;
+      const double rw = row.r * w[i];
+      raa += rw * b * p_over_a * inverse_a * (k * p - h);
+      rab += rw * h * p_over_a;
+      rap += rw * b * inverse_a * (k * p * terms.log_u + h);
+      rbp += rw * h * terms.log_u;
+      rpp += rw * b * k * terms.log_u * terms.log_u;
+    }
   }
   NormalEquations out;
   out.jtj[0] = aa;
@@ -132,6 +139,20 @@ NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, 
   out.second_order[4] = rbp;
   out.second_order[5] = rpp;
   return out;
+}
+
+}  // namespace
+
+TIREFIT_SIMD_CLONES
+NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, const double* y,
+                                          int n, double a, double b, double p) {
+  return SumRows<false>(abs_x, w, y, n, a, b, p);
+}
+
+TIREFIT_SIMD_CLONES
+NormalEquations MagicTrickNewtonEquations(const double* abs_x, const double* w, const double* y,
+                                          int n, double a, double b, double p) {
+  return SumRows<true>(abs_x, w, y, n, a, b, p);
 }
 
 TIREFIT_SIMD_CLONES

@@ -14,9 +14,9 @@ void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, 
                          double b, double p, double* r, double* jacobian);
 
 /// The block's normal equations: the upper triangle of JᵀJ as (00, 01, 02,
-/// 11, 12, 22), Jᵀr and rᵀr; and the second-order term of the Hessian of
-/// ½rᵀr, S = Σ r·∇²r, in the same layout (its (B, B) entry is 0: r is
-/// linear in B), so that JᵀJ + S is that Hessian.
+/// 11, 12, 22), Jᵀr and rᵀr; and, where asked for, the second-order term of
+/// the Hessian of ½rᵀr, S = Σ r·∇²r, in the same layout (its (B, B) entry
+/// is 0: r is linear in B), so that JᵀJ + S is that Hessian.
 struct NormalEquations {
   double jtj[6] = {0, 0, 0, 0, 0, 0};
   double jtr[3] = {0, 0, 0};
@@ -24,6 +24,10 @@ struct NormalEquations {
   double second_order[6] = {0, 0, 0, 0, 0, 0};
 };
 NormalEquations MagicTrickNormalEquations(const double* abs_x, const double* w, const double* y,
+                                          int n, double a, double b, double p);
+/// The same with second_order summed too (Newton's model, Curvature::kFull);
+/// MagicTrickNormalEquations leaves it 0.
+NormalEquations MagicTrickNewtonEquations(const double* abs_x, const double* w, const double* y,
                                           int n, double a, double b, double p);
 
 /// log_abs = ln|x| (0 where x = 0) and nonzero = (x ≠ 0), from |x|.

@@ -296,8 +296,10 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
 
   // The sensitivities and the standard errors are those of JᵀJ; the solver
   // may use the full Hessian (FitOptions::curvature).
+  BlockOptions blocks;
+  blocks.num_threads = options.num_threads;
   auto gauss_newton = std::make_unique<ceres::Problem>();
-  objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get());
+  objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get(), blocks);
   const std::vector<int> flat = WithoutSensitivity(gauss_newton.get(), &free_values);
   if (static_cast<int>(flat.size()) == k) {
     return Status::InvalidInput(objective.data().source +
@@ -316,9 +318,11 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
   // A problem on `free_values` for the solver, its rows reweighted by
   // `reweighting` (empty: 1).
   const auto solver_problem = [&](const std::vector<double>& reweighting) {
+    BlockOptions solver_blocks = blocks;
+    solver_blocks.reweighting = reweighting;
+    solver_blocks.curvature = options.curvature;
     auto problem = std::make_unique<ceres::Problem>();
-    objective.AddResidualBlocks(start, free_values.data(), problem.get(), reweighting,
-                                options.curvature);
+    objective.AddResidualBlocks(start, free_values.data(), problem.get(), solver_blocks);
     Constrain(objective, flat, free_values.data(), problem.get());
     return problem;
   };
@@ -395,8 +399,9 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
       }
     }
     if (!reweighting.empty()) {
+      blocks.reweighting = reweighting;
       gauss_newton = std::make_unique<ceres::Problem>();
-      objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get(), reweighting);
+      objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get(), blocks);
       Constrain(objective, flat, free_values.data(), gauss_newton.get());
     }
     EstimateUncertainty(objective, gauss_newton.get(), chi2, summary);

@@ -376,8 +376,8 @@ bool StringToCurvature(const std::string& text, Curvature* curvature) {
 }
 
 void Objective::AddResidualBlocks(const std::vector<double>& params, double* free_values,
-                                  ceres::Problem* problem, const std::vector<double>& reweighting,
-                                  Curvature curvature) const {
+                                  ceres::Problem* problem, const BlockOptions& options) const {
+  const std::vector<double>& reweighting = options.reweighting;
   if (free_.empty()) return;  // Ceres takes no parameter block of size 0
   BlockWeights weights;
   weights.sqrt_weights = sqrt_weights_;
@@ -392,7 +392,7 @@ void Objective::AddResidualBlocks(const std::vector<double>& params, double* fre
   if (options_.loss.layout == RobustLayout::kPerRowLoss) weights.loss = MakeCeresLoss(options_.loss).release();
   const FastKernel* kernel = model_->fast_kernel();
   if (options_.residuals.derivatives == Derivatives::kAnalytic && kernel != nullptr &&
-      kernel->AddResidualBlocks(*this, params, weights, curvature, free_values, problem)) {
+      kernel->AddResidualBlocks(*this, params, weights, options, free_values, problem)) {
     return;
   }
   const int64_t step = options_.residuals.rows_per_block;

@@ -48,10 +48,25 @@ const char* CurvatureToString(Curvature curvature);
 /// Accepts "full" and "gauss-newton"; false for anything else.
 bool StringToCurvature(const std::string& text, Curvature* curvature);
 
+/// What one Ceres problem's blocks carry beyond the objective's layout
+/// (Objective::AddResidualBlocks).
+struct BlockOptions {
+  /// u_r per row, which multiplies row r's squared residuals (the robust
+  /// reweighting of RobustLayout::kReweighted); empty: 1.
+  std::vector<double> reweighting;
+  /// What compressed blocks tell Ceres of their curvature.
+  Curvature curvature = Curvature::kGaussNewton;
+  /// Threads with which a kernel sums its compressed block (0: every
+  /// core); the chunks' sums are added in row order whatever the count.
+  int num_threads = 0;
+};
+
 /// How an objective lays its residuals out for Ceres.
 struct ResidualOptions {
   /// Rows per residual block: one block per row costs an order of magnitude
-  /// more time on large data.
+  /// more time on large data. A kernel's compressed rows are one block,
+  /// whose sums run in chunks of this many rows (in parallel, added in row
+  /// order).
   int rows_per_block = 4096;
   Derivatives derivatives = Derivatives::kAnalytic;
   /// Replace each block's residuals by k + 1 that give the same cost,
@@ -168,12 +183,10 @@ class Objective {
   /// `free_values` (free_parameters().size() doubles, outliving the
   /// problem); the other parameters keep their values in `params`. Adds
   /// nothing when no parameter is free. Row r's residuals carry √(w_r·u_r),
-  /// u_r = reweighting[r] (the robust reweighting of RobustLayout::
-  /// kReweighted; empty: 1); with RobustLayout::kPerRowLoss every block (one
-  /// row) carries the loss. Compressed blocks stand for `curvature`.
+  /// u_r = options.reweighting[r]; with RobustLayout::kPerRowLoss every
+  /// block (one row) carries the loss.
   void AddResidualBlocks(const std::vector<double>& params, double* free_values,
-                         ceres::Problem* problem, const std::vector<double>& reweighting = {},
-                         Curvature curvature = Curvature::kGaussNewton) const;
+                         ceres::Problem* problem, const BlockOptions& options = BlockOptions()) const;
 
   /// Rows [begin, end) as a block spec, the other parameters at `params`.
   ResidualBlockSpec Block(int64_t begin, int64_t end, const std::vector<double>& params) const;
