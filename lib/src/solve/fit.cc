@@ -315,20 +315,18 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
   }
   summary->num_free_parameters = k - static_cast<int>(flat.size());
   Constrain(objective, flat, free_values.data(), gauss_newton.get());
-  // A problem on `free_values` for the solver, its rows reweighted by
-  // `reweighting` (empty: 1).
-  const auto solver_problem = [&](const std::vector<double>& reweighting) {
-    BlockOptions solver_blocks = blocks;
-    solver_blocks.reweighting = reweighting;
-    solver_blocks.curvature = options.curvature;
+  // A problem on `free_values`, held and bounded as the solver needs.
+  const auto constrained_problem = [&](const BlockOptions& with) {
     auto problem = std::make_unique<ceres::Problem>();
-    objective.AddResidualBlocks(start, free_values.data(), problem.get(), solver_blocks);
+    objective.AddResidualBlocks(start, free_values.data(), problem.get(), with);
     Constrain(objective, flat, free_values.data(), problem.get());
     return problem;
   };
+  BlockOptions solver_blocks = blocks;
+  solver_blocks.curvature = options.curvature;
 
   ceres::Solver::Summary ceres_summary;
-  auto problem = solver_problem({});
+  auto problem = constrained_problem(solver_blocks);
   ceres::Solve(SolverOptions(options, problem->NumResidualBlocks()), problem.get(), &ceres_summary);
   // Ceres' cost is ½χ² (½ Σ ρ with a per-row loss).
   summary->initial_chi2 = 2.0 * ceres_summary.initial_cost;
@@ -357,7 +355,8 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
       break;
     }
     reweighting = std::move(loss_sums.derivatives);
-    problem = solver_problem(reweighting);
+    solver_blocks.reweighting = reweighting;
+    problem = constrained_problem(solver_blocks);
     ceres::Solve(SolverOptions(options, problem->NumResidualBlocks()), problem.get(), &ceres_summary);
     ++summary->weighting.solves;
     summary->iterations += static_cast<int>(ceres_summary.iterations.size()) - 1;
@@ -400,9 +399,7 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
     }
     if (!reweighting.empty()) {
       blocks.reweighting = reweighting;
-      gauss_newton = std::make_unique<ceres::Problem>();
-      objective.AddResidualBlocks(start, free_values.data(), gauss_newton.get(), blocks);
-      Constrain(objective, flat, free_values.data(), gauss_newton.get());
+      gauss_newton = constrained_problem(blocks);
     }
     EstimateUncertainty(objective, gauss_newton.get(), chi2, summary);
     for (const Unidentifiable& flat_parameter : summary->unidentifiable) {
