@@ -28,7 +28,7 @@ struct Compressed {
   Eigen::MatrixXd r;  // the top k rows of the (k + 1) × k Jacobian
 };
 
-Compressed CompressBoth(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& s,
+Compressed Compress(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& s,
                         const Eigen::VectorXd& jtr, double rtr) {
   const int k = static_cast<int>(jtj.rows());
   Compressed out;
@@ -68,7 +68,7 @@ TEST(CompressFullHessian, CarriesTheHessianWhereItIsACorrection) {
   Eigen::VectorXd jtr(2);
   jtr << 0.3, -0.2;
   const double rtr = 10.0;
-  const Compressed block = CompressBoth(jtj, s, jtr, rtr);
+  const Compressed block = Compress(jtj, s, jtr, rtr);
   EXPECT_TRUE(block.full);
   ExpectBlock(block, h, jtr, rtr);
   // The Gauss-Newton step on the compressed block, −(RᵀR)⁻¹·Rᵀc, is
@@ -88,17 +88,17 @@ TEST(CompressFullHessian, FallsBackToJtJWhereSDominates) {
   // H = diag(3, 1) is more than 2·JᵀJ along the first axis (a valley: S
   // large and positive).
   s << 2.0, 0.0, 0.0, 0.0;
-  Compressed block = CompressBoth(jtj, s, jtr, rtr);
+  Compressed block = Compress(jtj, s, jtr, rtr);
   EXPECT_FALSE(block.full);
   ExpectBlock(block, jtj, jtr, rtr);
   // H = diag(0.4, 1): less than ½·JᵀJ along the first axis.
   s << -0.6, 0.0, 0.0, 0.0;
-  block = CompressBoth(jtj, s, jtr, rtr);
+  block = Compress(jtj, s, jtr, rtr);
   EXPECT_FALSE(block.full);
   ExpectBlock(block, jtj, jtr, rtr);
   // H not positive definite at all.
   s << -1.5, 0.0, 0.0, 0.0;
-  EXPECT_FALSE(CompressBoth(jtj, s, jtr, rtr).full);
+  EXPECT_FALSE(Compress(jtj, s, jtr, rtr).full);
 }
 
 TEST(CompressFullHessian, FallsBackWhereNewtonsResidualsWouldExceedTheCost) {
@@ -109,10 +109,10 @@ TEST(CompressFullHessian, FallsBackWhereNewtonsResidualsWouldExceedTheCost) {
   const Eigen::MatrixXd s = -0.4 * Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd jtr(2);
   jtr << 1.2, 0.0;
-  Compressed block = CompressBoth(jtj, s, jtr, 2.0);
+  Compressed block = Compress(jtj, s, jtr, 2.0);
   EXPECT_FALSE(block.full);
   ExpectBlock(block, jtj, jtr, 2.0);
-  block = CompressBoth(jtj, s, jtr, 3.0);
+  block = Compress(jtj, s, jtr, 3.0);
   EXPECT_TRUE(block.full);
   ExpectBlock(block, jtj + s, jtr, 3.0);
   EXPECT_NEAR(block.c.head(2).squaredNorm(), 2.4, 1e-14);

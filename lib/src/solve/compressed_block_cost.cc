@@ -63,11 +63,16 @@ Eigen::VectorXd EquilibrationOf(const Eigen::MatrixXd& m) {
   return d;
 }
 
+// D⁻¹·m·D⁻¹.
+Eigen::MatrixXd Equilibrated(const Eigen::MatrixXd& m, const Eigen::VectorXd& d) {
+  return d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal();
+}
+
 // R_s with R_sᵀ·R_s = D⁻¹·m·D⁻¹ and c = R_s⁻ᵀ·D⁻¹·Jᵀr by Cholesky, or false
 // where m is not positive definite to working precision.
 bool FactorCholesky(const Eigen::MatrixXd& m, const Eigen::VectorXd& d, const Eigen::VectorXd& jtr,
                     Eigen::MatrixXd* r_factor, Eigen::VectorXd* c) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal());
+  const Eigen::LLT<Eigen::MatrixXd> llt(Equilibrated(m, d));
   if (llt.info() != Eigen::Success) return false;
   *r_factor = llt.matrixU();
   *c = llt.matrixL().solve(jtr.cwiseQuotient(d));
@@ -76,8 +81,7 @@ bool FactorCholesky(const Eigen::MatrixXd& m, const Eigen::VectorXd& d, const Ei
 
 // Whether D⁻¹·m·D⁻¹ is positive definite to working precision.
 bool PositiveDefinite(const Eigen::MatrixXd& m, const Eigen::VectorXd& d) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal());
-  return llt.info() == Eigen::Success;
+  return Eigen::LLT<Eigen::MatrixXd>(Equilibrated(m, d)).info() == Eigen::Success;
 }
 
 // The k + 1 residuals (c, √max(0, rᵀr − ‖c‖²)) and, when `jacobian` is
@@ -107,9 +111,8 @@ void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& 
   Eigen::MatrixXd r_factor = Eigen::MatrixXd::Zero(k, k);
   Eigen::VectorXd c = Eigen::VectorXd::Zero(k);
   if (!FactorCholesky(jtj, d, jtr, &r_factor, &c)) {
-    const Eigen::MatrixXd scaled = d.cwiseInverse().asDiagonal() * jtj * d.cwiseInverse().asDiagonal();
     const Eigen::VectorXd scaled_jtr = jtr.cwiseQuotient(d);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Equilibrated(jtj, d));
     const Eigen::VectorXd& lambda = eigen.eigenvalues();
     const double cutoff = 1e-14 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
     for (int i = 0; i < k; ++i) {
@@ -134,12 +137,12 @@ bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& seco
   // eigenvalues of (JᵀJ)⁻¹·S, whose largest magnitude is Gauss-Newton's
   // linear rate of convergence, within (−½, 1)). Beyond, as along a valley
   // of parameters the data hardly tell apart, S dominates, and Newton's
-  // steps are as short there as Gauss-Newton's are long. And ‖c‖² =
-  // (Jᵀr)ᵀ·H⁻¹·Jᵀr must not exceed rᵀr, or the block's cost would not be
-  // ½rᵀr.
-  if (!(hessian.diagonal().minCoeff() > 0.0) || !PositiveDefinite(hessian - 0.5 * jtj, d) ||
-      !PositiveDefinite(2.0 * jtj - hessian, d) || !FactorCholesky(hessian, d, jtr, &r_factor, &c) ||
-      !(c.squaredNorm() <= rtr)) {
+  // steps are as short there as Gauss-Newton's are long. (H − ½·JᵀJ
+  // positive definite makes H so: a diagonal of H that is not > 0, where
+  // D holds 1, fails that test.) And ‖c‖² = (Jᵀr)ᵀ·H⁻¹·Jᵀr must not exceed
+  // rᵀr, or the block's cost would not be ½rᵀr; a NaN fails that test.
+  if (!PositiveDefinite(hessian - 0.5 * jtj, d) || !PositiveDefinite(2.0 * jtj - hessian, d) ||
+      !FactorCholesky(hessian, d, jtr, &r_factor, &c) || !(c.squaredNorm() <= rtr)) {
     CompressNormalEquations(jtj, jtr, rtr, residuals, jacobian);
     return false;
   }

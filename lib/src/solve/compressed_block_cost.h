@@ -59,10 +59,11 @@ void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& 
 /// ½‖c + R·δ‖² = ½rᵀr + (Jᵀr)ᵀ·δ + ½δᵀ·H·δ, is Newton's model of the rows: a
 /// step on it converges quadratically where the rows' residuals at the
 /// optimum are large (the model does not fit the data exactly), where the
-/// Gauss-Newton model, which drops S, converges only linearly. Used where H
-/// (equilibrated) is positive definite and ‖c‖² ≤ rᵀr; elsewhere (far from
-/// the optimum) the block is compressed as CompressNormalEquations does and
-/// false is returned.
+/// Gauss-Newton model, which drops S, converges only linearly. Used where
+/// ½·JᵀJ < H < 2·JᵀJ (both equilibrated) and ‖c‖² ≤ rᵀr; elsewhere (far
+/// from the optimum, along a valley of parameters the data hardly tell
+/// apart) the block is compressed as CompressNormalEquations does and false
+/// is returned.
 bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& second_order,
                          const Eigen::VectorXd& jtr, double rtr, double* residuals,
                          double* jacobian);

@@ -26,8 +26,8 @@ bool StringToLinearSolver(const std::string& text, LinearSolver* solver);
 struct FitOptions {
   LinearSolver linear_solver = LinearSolver::kDenseQr;
   /// The curvature the solver's model uses (objective.h): the full Hessian
-  /// where the model's kernel has it (the Magic Trick: a fit to rig data
-  /// takes 3 to 5 iterations instead of 11 to 25), else JᵀJ. The standard
+  /// where the model's kernel has it (the Magic Trick: a fit to Beckman's
+  /// data takes 4 iterations instead of 11 to 12), else JᵀJ. The standard
   /// errors and the sensitivity check always use JᵀJ.
   Curvature curvature = Curvature::kFull;
   int max_iterations = 500;

@@ -38,9 +38,10 @@ enum class Curvature {
   /// the data exactly, as on most rig data); the standard errors use it.
   kGaussNewton,
   /// JᵀJ + Σ r·∇²r, the full Hessian, where the model's kernel has the
-  /// second derivatives (the Magic Trick's) and that Hessian is positive
-  /// definite (compressed_block_cost.h, CompressFullHessian): Newton's model,
-  /// which converges quadratically near the optimum; JᵀJ elsewhere.
+  /// second derivatives (the Magic Trick's) and that Hessian lies within a
+  /// factor 2 of JᵀJ (compressed_block_cost.h, CompressFullHessian):
+  /// Newton's model, which converges quadratically near the optimum; JᵀJ
+  /// elsewhere.
   kFull,
 };
 
