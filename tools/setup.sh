@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package that tirefit's build, tests and benchmarks
 # need. Idempotent: installs only what is missing, and runs apt-get update
-# only then.
+# only then. libmetis-dev and libgfortran-12-dev: Ceres's solver back ends are
+# linked from their static archives (cmake/StaticSolverLibraries.cmake).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,7 @@ packages=(
   libplplot-dev plplot-driver-cairo libmatio-dev zlib1g-dev
   python3 python3-numpy python3-scipy
   parallel libjemalloc-dev
+  libmetis-dev libgfortran-12-dev
   clang libclang-rt-14-dev
 )
 
