@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
-#include <ceres/crs_matrix.h>
+#include <ceres/cost_function.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -48,20 +48,36 @@ ceres::Solver::Options SolverOptions(const FitOptions& options, int num_blocks) 
   return solver;
 }
 
-// Squared norms of the Jacobian's columns at the problem's current values,
-// or false where the model is not finite there. A compressed block's
-// Jacobian R has RᵀR = JᵀJ, so these are J's.
-bool ColumnNorms(ceres::Problem* problem, int k, std::vector<double>* norms) {
-  ceres::CRSMatrix jacobian;
-  double cost = 0.0;
-  norms->assign(static_cast<size_t>(k), 0.0);
-  if (!problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &jacobian)) {
-    return false;
+// JᵀJ of the problem at its current values, over the coordinates the
+// solver moves (the tangent space of the one parameter block, the free
+// values: the free parameters not held), summed block by block with each
+// block's loss applied as Ceres applies it; false where the model is not
+// finite there. A compressed block's Jacobian R has RᵀR = JᵀJ of its rows.
+// Evaluated block by block rather than by Problem::Evaluate, which builds
+// an evaluator and a sparse Jacobian on every call: that was a sixth of a
+// 336-row fit.
+bool GaussNewtonHessian(ceres::Problem* problem, double* free_values, Eigen::MatrixXd* jtj) {
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const int m = problem->ParameterBlockTangentSize(free_values);
+  std::vector<ceres::ResidualBlockId> blocks;
+  problem->GetResidualBlocks(&blocks);
+  *jtj = Eigen::MatrixXd::Zero(m, m);
+  std::vector<double> residuals;
+  std::vector<double> jacobian;
+  for (const ceres::ResidualBlockId block : blocks) {
+    const int rows = problem->GetCostFunctionForResidualBlock(block)->num_residuals();
+    residuals.resize(static_cast<size_t>(rows));
+    jacobian.resize(static_cast<size_t>(rows) * static_cast<size_t>(m));
+    double* jacobians[] = {jacobian.data()};
+    double cost = 0.0;
+    if (!problem->EvaluateResidualBlock(block, true, &cost, residuals.data(), jacobians) ||
+        !std::isfinite(cost)) {
+      return false;
+    }
+    const Eigen::Map<const RowMajor> j(jacobian.data(), rows, m);
+    jtj->noalias() += j.transpose() * j;
   }
-  for (size_t e = 0; e < jacobian.values.size(); ++e) {
-    (*norms)[static_cast<size_t>(jacobian.cols[e])] += jacobian.values[e] * jacobian.values[e];
-  }
-  return std::isfinite(cost) && AllFinite(*norms);
+  return jtj->allFinite();
 }
 
 // Free positions whose Jacobian column vanishes, at a point a little away
@@ -72,38 +88,18 @@ bool ColumnNorms(ceres::Problem* problem, int k, std::vector<double>* norms) {
 std::vector<int> WithoutSensitivity(ceres::Problem* problem, std::vector<double>* free_values) {
   const std::vector<double> start = *free_values;
   for (double& value : *free_values) value += 0.05 * (std::abs(value) + 0.01);
-  std::vector<double> norms;
-  bool finite = ColumnNorms(problem, static_cast<int>(free_values->size()), &norms);
+  Eigen::MatrixXd jtj;
+  bool finite = GaussNewtonHessian(problem, free_values->data(), &jtj);
   *free_values = start;
-  if (!finite) finite = ColumnNorms(problem, static_cast<int>(free_values->size()), &norms);
+  if (!finite) finite = GaussNewtonHessian(problem, free_values->data(), &jtj);
   std::vector<int> flat;
   if (!finite) return flat;  // the solver reports the non-finite start
-  const double largest = *std::max_element(norms.begin(), norms.end());
-  for (size_t j = 0; j < norms.size(); ++j) {
-    if (!(norms[j] > 1e-24 * largest)) flat.push_back(static_cast<int>(j));
+  const Eigen::VectorXd norms = jtj.diagonal();  // the squared norms of J's columns
+  const double largest = norms.maxCoeff();
+  for (int j = 0; j < norms.size(); ++j) {
+    if (!(norms[j] > 1e-24 * largest)) flat.push_back(j);
   }
   return flat;
-}
-
-// JᵀJ of the problem at its current values, over the coordinates the
-// solver moves (the free parameters not held), or false where the model is
-// not finite there.
-bool GaussNewtonHessian(ceres::Problem* problem, int k, Eigen::MatrixXd* jtj) {
-  ceres::CRSMatrix jacobian;
-  double cost = 0.0;
-  if (!problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &jacobian) ||
-      jacobian.num_cols != k) {
-    return false;
-  }
-  *jtj = Eigen::MatrixXd::Zero(k, k);
-  for (int r = 0; r < jacobian.num_rows; ++r) {
-    for (int a = jacobian.rows[r]; a < jacobian.rows[r + 1]; ++a) {
-      for (int b = jacobian.rows[r]; b < jacobian.rows[r + 1]; ++b) {
-        (*jtj)(jacobian.cols[a], jacobian.cols[b]) += jacobian.values[a] * jacobian.values[b];
-      }
-    }
-  }
-  return jtj->allFinite();
 }
 
 // Standard errors and correlations at the optimum from the Gauss-Newton
@@ -114,8 +110,8 @@ bool GaussNewtonHessian(ceres::Problem* problem, int k, Eigen::MatrixXd* jtj) {
 // saturated at the result). Their parameters lose their standard errors; the
 // inverse is taken over the other directions (the pseudo-inverse Ceres'
 // Covariance computes with DENSE_SVD). Without any, uncertainty_note says why.
-void EstimateUncertainty(const Objective& objective, ceres::Problem* problem, double chi2,
-                         FitSummary* summary) {
+void EstimateUncertainty(const Objective& objective, ceres::Problem* problem,
+                         double* free_values, double chi2, FitSummary* summary) {
   const int64_t dof = summary->num_residuals - summary->num_free_parameters;
   if (dof <= 0) {
     summary->uncertainty_note = std::to_string(summary->num_residuals) + " residuals for " +
@@ -130,7 +126,7 @@ void EstimateUncertainty(const Objective& objective, ceres::Problem* problem, do
   }
   const int m = static_cast<int>(moving.size());
   Eigen::MatrixXd jtj;
-  if (!GaussNewtonHessian(problem, m, &jtj)) {
+  if (!GaussNewtonHessian(problem, free_values, &jtj) || jtj.rows() != m) {
     summary->uncertainty_note = "the Jacobian is not finite at the result";
     return;
   }
@@ -401,7 +397,7 @@ Status Fit(const Objective& objective, const std::vector<double>& start_values,
       blocks.reweighting = reweighting;
       gauss_newton = constrained_problem(blocks);
     }
-    EstimateUncertainty(objective, gauss_newton.get(), chi2, summary);
+    EstimateUncertainty(objective, gauss_newton.get(), free_values.data(), chi2, summary);
     for (const Unidentifiable& flat_parameter : summary->unidentifiable) {
       if (!summary->standard_errors.empty()) {
         summary->standard_errors[static_cast<size_t>(flat_parameter.parameter)] = std::nan("");
