@@ -55,6 +55,43 @@ TEST(ClusterLevelsTest, ZeroToleranceIsExactEquality) {
   EXPECT_EQ(level, (std::vector<int32_t>{2, 0, 2, 1}));
 }
 
+TEST(ClusterLevelsTest, RepeatedValuesCountInTheMedian) {
+  // Sorted 1, 1, 1, 2 | 10, 10 with tolerance 1.5: four values, the median
+  // the mean of the second and third, (1 + 1)/2; then 10. Few distinct
+  // values (found by scanning) and the same rows among 40 more distinct
+  // ones far away (found by sorting) give the same clusters.
+  const std::vector<double> few = {10.0, 1.0, 2.0, 1.0, 10.0, 1.0};
+  std::vector<int32_t> level;
+  EXPECT_EQ(ClusterLevels(few, 1.5, &level), (std::vector<double>{1.0, 10.0}));
+  EXPECT_EQ(level, (std::vector<int32_t>{1, 0, 0, 0, 1, 0}));
+  std::vector<double> many = few;
+  for (int i = 0; i < 40; ++i) many.push_back(1000.0 + 10.0 * i);  // 40 levels of one row
+  const std::vector<double> levels = ClusterLevels(many, 1.5, &level);
+  ASSERT_EQ(levels.size(), 42u);
+  EXPECT_EQ(levels[0], 1.0);
+  EXPECT_EQ(levels[1], 10.0);
+  EXPECT_EQ(levels[41], 1390.0);
+  EXPECT_EQ(std::vector<int32_t>(level.begin(), level.begin() + 6),
+            (std::vector<int32_t>{1, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(level.back(), 41);
+}
+
+TEST(ClusterLevelsTest, ManyDistinctValuesClusterAsTheyAreSorted) {
+  // 60 distinct values (sorted, not scanned): 999.85 .. 1000.14 and
+  // 1999.85 .. 2000.14 in steps of 0.01 with tolerance 0.05, interleaved.
+  // Each cluster has 30 values, its median the mean of its 15th and 16th.
+  std::vector<double> values;
+  for (int i = 0; i < 30; ++i) {
+    values.push_back(1000.0 + 0.01 * (i - 15));
+    values.push_back(2000.0 + 0.01 * (i - 15));
+  }
+  std::vector<int32_t> level;
+  const std::vector<double> levels = ClusterLevels(values, 0.05, &level);
+  EXPECT_EQ(levels, (std::vector<double>{0.5 * (values[28] + values[30]),
+                                         0.5 * (values[29] + values[31])}));
+  for (size_t r = 0; r < values.size(); ++r) EXPECT_EQ(level[r], static_cast<int32_t>(r % 2));
+}
+
 TEST(ClusterLevelsTest, ChainedSmallGapsMakeOneClusterWiderThanTheTolerance) {
   // Gaps of 0.8 < 1 chain 0 .. 2.4 into one cluster; its median is the mean
   // of the middle two, (0.8 + 1.6)/2 = 1.2.

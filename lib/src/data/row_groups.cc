@@ -60,34 +60,121 @@ Status ParseBinTolerances(const std::string& spec, BinOptions* options) {
   return Status::Ok();
 }
 
+namespace {
+
+// Up to this many distinct values are found by scanning those seen so far
+// (rig data hold a few nominal levels); beyond, the values are sorted.
+constexpr size_t kFewDistinct = 32;
+
+// The distinct values of `values` in ascending order (NaN last, each NaN
+// apart) with their counts, and per row the index of its value among them
+// (NaN: -1).
+struct DistinctValues {
+  std::vector<double> values;
+  std::vector<int64_t> counts;
+  std::vector<int32_t> of_row;
+};
+
+// DistinctValues by scanning, or false beyond kFewDistinct values or at a
+// NaN: each row's value is looked for among those seen (the last row's
+// first), then the few found are sorted.
+bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct) {
+  std::vector<double> seen;  // in order of first appearance
+  std::vector<int32_t>& of_row = distinct->of_row;
+  of_row.resize(values.size());
+  int32_t last = -1;
+  for (size_t r = 0; r < values.size(); ++r) {
+    const double v = values[r];
+    if (std::isnan(v)) return false;
+    if (last < 0 || seen[static_cast<size_t>(last)] != v) {
+      last = static_cast<int32_t>(std::find(seen.begin(), seen.end(), v) - seen.begin());
+      if (static_cast<size_t>(last) == seen.size()) {
+        if (seen.size() == kFewDistinct) return false;
+        seen.push_back(v);
+      }
+    }
+    of_row[r] = last;
+  }
+  std::vector<int32_t> order(seen.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int32_t>(i);
+  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    return seen[static_cast<size_t>(a)] < seen[static_cast<size_t>(b)];
+  });
+  std::vector<int32_t> rank(seen.size());
+  distinct->values.clear();
+  for (size_t i = 0; i < order.size(); ++i) {
+    rank[static_cast<size_t>(order[i])] = static_cast<int32_t>(i);
+    distinct->values.push_back(seen[static_cast<size_t>(order[i])]);
+  }
+  distinct->counts.assign(seen.size(), 0);
+  for (int32_t& index : of_row) {
+    index = rank[static_cast<size_t>(index)];
+    ++distinct->counts[static_cast<size_t>(index)];
+  }
+  return true;
+}
+
+// DistinctValues of any values: sorted (NaN last: a strict weak order even
+// for values no caller should pass), then each row's value found by
+// bisection.
+DistinctValues SortDistinct(const std::vector<double>& values) {
+  DistinctValues distinct;
+  std::vector<double> sorted = values;
+  const auto before = [](double a, double b) { return !std::isnan(a) && (std::isnan(b) || a < b); };
+  std::sort(sorted.begin(), sorted.end(), before);
+  for (size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0 && sorted[i] == sorted[i - 1]) {
+      ++distinct.counts.back();
+    } else {
+      distinct.values.push_back(sorted[i]);
+      distinct.counts.push_back(1);
+    }
+  }
+  distinct.of_row.resize(values.size());
+  for (size_t r = 0; r < values.size(); ++r) {
+    const auto at = std::lower_bound(distinct.values.begin(), distinct.values.end(), values[r], before);
+    distinct.of_row[r] = std::isnan(values[r]) ? -1 : static_cast<int32_t>(at - distinct.values.begin());
+  }
+  return distinct;
+}
+
+// The value of rank `rank` (from 0) among the values of distinct indices
+// [begin, ...), counted with their multiplicities.
+double ValueAtRank(const DistinctValues& distinct, size_t begin, int64_t rank) {
+  size_t i = begin;
+  while (rank >= distinct.counts[i]) rank -= distinct.counts[i++];
+  return distinct.values[i];
+}
+
+}  // namespace
+
 std::vector<double> ClusterLevels(const std::vector<double>& values, double tolerance,
                                   std::vector<int32_t>* level) {
-  // The values sorted (NaN last: a strict weak order even for values no
-  // caller should pass), then each row's level found among the clusters'
-  // lowest values by bisection: cheaper than sorting row indices.
-  std::vector<double> sorted = values;
-  std::sort(sorted.begin(), sorted.end(), [](double a, double b) {
-    return !std::isnan(a) && (std::isnan(b) || a < b);
-  });
+  DistinctValues distinct;
+  if (!ScanFewDistinct(values, &distinct)) distinct = SortDistinct(values);
+  // Clusters of neighbouring distinct values no more than `tolerance` apart
+  // (equal values are 0 apart: the same clusters as of the sorted values).
   std::vector<double> levels;
-  std::vector<double> lowest;  // per cluster, its first value
-  for (size_t begin = 0; begin < sorted.size();) {
+  std::vector<int32_t> cluster_of(distinct.values.size());
+  for (size_t begin = 0; begin < distinct.values.size();) {
     size_t end = begin + 1;
-    while (end < sorted.size() && sorted[end] - sorted[end - 1] <= tolerance) ++end;
-    const size_t middle = begin + (end - begin) / 2;
-    levels.push_back((end - begin) % 2 == 1 ? sorted[middle]
-                                            : 0.5 * (sorted[middle - 1] + sorted[middle]));
-    lowest.push_back(sorted[begin]);
+    int64_t n = distinct.counts[begin];
+    while (end < distinct.values.size() &&
+           distinct.values[end] - distinct.values[end - 1] <= tolerance) {
+      n += distinct.counts[end++];
+    }
+    levels.push_back(n % 2 == 1 ? ValueAtRank(distinct, begin, n / 2)
+                                : 0.5 * (ValueAtRank(distinct, begin, n / 2 - 1) +
+                                         ValueAtRank(distinct, begin, n / 2)));
+    for (size_t i = begin; i < end; ++i) cluster_of[i] = static_cast<int32_t>(levels.size()) - 1;
     begin = end;
   }
   level->resize(values.size());
   for (size_t r = 0; r < values.size(); ++r) {
-    // The last cluster whose lowest value is not above values[r] (NaN: the
-    // last cluster, where the sort put it).
-    const auto after = std::upper_bound(lowest.begin(), lowest.end(), values[r]);
-    const size_t cluster = std::isnan(values[r]) ? lowest.size() - 1
-                                                 : static_cast<size_t>(after - lowest.begin()) - 1;
-    (*level)[r] = static_cast<int32_t>(cluster);
+    // A NaN: the last cluster, where the sort put it.
+    const int32_t index = distinct.of_row[r];
+    (*level)[r] = index < 0 ? static_cast<int32_t>(levels.size()) - 1
+                            : cluster_of[static_cast<size_t>(index)];
   }
   return levels;
 }
@@ -107,17 +194,22 @@ RowGroups GroupRows(const TireData& data, const ModelInfo& model, const BinOptio
     std::vector<double> found =
         ClusterLevels(data.inputs[static_cast<size_t>(k)], options.tolerance(name), &level);
     if (found.size() < 2) continue;  // one level says nothing
-    const int64_t size = static_cast<int64_t>(found.size());
-    std::unordered_map<int64_t, int32_t> dense;  // old id · size + level -> new id
     std::vector<std::vector<int32_t>> next;
-    for (size_t r = 0; r < n; ++r) {
-      const auto inserted =
-          dense.emplace(combination[r] * size + level[r], static_cast<int32_t>(next.size()));
-      if (inserted.second) {
-        next.push_back(combinations[static_cast<size_t>(combination[r])]);
-        next.back().push_back(level[r]);
+    if (levels.empty()) {  // the first key: its levels, each of which occurs, are the combinations
+      for (int32_t l = 0; l < static_cast<int32_t>(found.size()); ++l) next.push_back({l});
+      combination = std::move(level);
+    } else {
+      const int64_t size = static_cast<int64_t>(found.size());
+      std::unordered_map<int64_t, int32_t> dense;  // old id · size + level -> new id
+      for (size_t r = 0; r < n; ++r) {
+        const auto inserted =
+            dense.emplace(combination[r] * size + level[r], static_cast<int32_t>(next.size()));
+        if (inserted.second) {
+          next.push_back(combinations[static_cast<size_t>(combination[r])]);
+          next.back().push_back(level[r]);
+        }
+        combination[r] = inserted.first->second;
       }
-      combination[r] = inserted.first->second;
     }
     combinations = std::move(next);
     levels.push_back(std::move(found));

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
@@ -186,7 +185,9 @@ Status CheckSlipVaries(const ModelInfo& model, const TireData& data, int channel
   const int k = model.FindInput(model.channels[static_cast<size_t>(channel)].slip_input);
   if (k < 0) return Status::Ok();
   const std::vector<double>& slip = data.inputs[static_cast<size_t>(k)];
-  if (std::set<double>(slip.begin(), slip.end()).size() >= 2) return Status::Ok();
+  if (std::any_of(slip.begin(), slip.end(), [&](double v) { return v != slip[0]; })) {
+    return Status::Ok();
+  }
   return Status::InvalidInput(data.source + ": every row has the same " + model.inputs[k].name +
                               " = " + FormatShortest(slip.empty() ? 0.0 : slip[0]) +
                               ": the slip dependence of " +
