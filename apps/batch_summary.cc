@@ -1,10 +1,12 @@
 #include "batch_summary.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 #include "tirefit/io/csv.h"
 
@@ -188,29 +190,45 @@ std::string FormatSummaryJson(const std::vector<BatchRow>& rows) {
 std::string FormatSummaryTable(const std::vector<BatchRow>& rows) {
   size_t id_width = 2;
   for (const BatchRow& row : rows) id_width = std::max(id_width, row.id.size());
-  auto line = [&](const std::string& id, const std::string& status, const std::string& chi2,
-                  const std::string& rms, const std::string& iterations, const std::string& seconds,
-                  const std::string& message) {
-    char text[256];
-    std::snprintf(text, sizeof(text), "%-*s  %-11s  %14s  %12s  %5s  %8s  ", static_cast<int>(id_width),
-                  id.c_str(), status.c_str(), chi2.c_str(), rms.c_str(), iterations.c_str(),
-                  seconds.c_str());
-    std::string out = text + message;
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    return out + "\n";
+  std::string text;
+  // One line: each cell padded to its column (left or right aligned), the
+  // line's trailing blanks dropped.
+  auto cell = [&text](std::string_view value, size_t width, bool left) {
+    const size_t pad = width > value.size() ? width - value.size() : 0;
+    if (!left) text.append(pad, ' ');
+    text += value;
+    if (left) text.append(pad, ' ');
+    text += "  ";
   };
-  auto number = [](const char* format, double value) {
-    char text[64];
-    std::snprintf(text, sizeof(text), format, value);
-    return std::isfinite(value) ? std::string(text) : std::string("-");
+  auto line = [&](std::string_view id, std::string_view status, std::string_view chi2,
+                  std::string_view rms, std::string_view iterations, std::string_view seconds,
+                  std::string_view message) {
+    cell(id, id_width, true);
+    cell(status, 11, true);
+    cell(chi2, 14, false);
+    cell(rms, 12, false);
+    cell(iterations, 5, false);
+    cell(seconds, 8, false);
+    text += message;
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    text += '\n';
   };
-  std::string text = line("id", "status", "chi2", "rms", "iter", "seconds", "message");
+  // As printf's %.{precision}g or %.{precision}f would print it; "-" when
+  // not finite.
+  auto number = [](double value, std::chars_format format, int precision) {
+    char digits[64];
+    const std::to_chars_result end =
+        std::to_chars(digits, digits + sizeof(digits), value, format, precision);
+    return std::isfinite(value) ? std::string(digits, end.ptr) : std::string("-");
+  };
+  line("id", "status", "chi2", "rms", "iter", "seconds", "message");
   int counts[3] = {0, 0, 0};
   for (const BatchRow& row : rows) {
     ++counts[std::clamp(row.exit_code, 0, 2)];
-    text += line(row.id, row.status, number("%.6g", row.chi2), number("%.6g", row.rms),
-                 row.iterations < 0 ? "-" : std::to_string(row.iterations),
-                 number("%.3f", row.seconds), row.message);
+    line(row.id, row.status, number(row.chi2, std::chars_format::general, 6),
+         number(row.rms, std::chars_format::general, 6),
+         row.iterations < 0 ? "-" : std::to_string(row.iterations),
+         number(row.seconds, std::chars_format::fixed, 3), row.message);
   }
   text += std::to_string(rows.size()) + (rows.size() == 1 ? " fit: " : " fits: ") +
           std::to_string(counts[0]) + " ok, " + std::to_string(counts[1]) + " failed, " +

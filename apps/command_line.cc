@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <sys/stat.h>
@@ -15,7 +18,7 @@ namespace tirefit::cli {
 namespace {
 
 // Whether `command` takes the flag `name` (underscores).
-bool Takes(const Command& command, const std::string& name) {
+bool Takes(const Command& command, std::string_view name) {
   for (const FlagUse& flag : command.flags) {
     if (name == flag.name) return true;
   }
@@ -174,14 +177,18 @@ Status ParseFlags(const Command& command, int argc, char** argv, int first, bool
 }
 
 Status CheckOutputsAreNotInputs(const Command& command, const Settings& flags) {
+  std::vector<std::pair<const FileSetting*, std::string>> reads;
+  for (const FileSetting& input : kInputFlags) {
+    std::string read = FileOf(command, flags, input);
+    if (!read.empty()) reads.emplace_back(&input, std::move(read));
+  }
   for (const FileSetting& output : kOutputFlags) {
     const std::string written = FileOf(command, flags, output);
     if (written.empty()) continue;
-    for (const FileSetting& input : kInputFlags) {
-      const std::string read = FileOf(command, flags, input);
-      if (!read.empty() && SameFile(written, read)) {
+    for (const auto& [input, read] : reads) {
+      if (SameFile(written, read)) {
         return Usage(command, Dashed(output.flag) + "=" + written + " is the file " +
-                                  Dashed(input.flag) + " reads; it would be overwritten");
+                                  Dashed(input->flag) + " reads; it would be overwritten");
       }
     }
   }

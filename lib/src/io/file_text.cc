@@ -31,18 +31,22 @@ ssize_t ReadSome(int fd, char* buffer, size_t size) {
 Status ReadOpenFile(int fd, const struct stat& info, const std::string& path,
                     std::string* contents) {
   if (S_ISDIR(info.st_mode)) return Status::IoError(path + ": is a directory, not a file");
-  contents->resize(S_ISREG(info.st_mode) ? static_cast<size_t>(info.st_size) : 0);
+  // A regular file is asked for one byte more than its size: when it has
+  // not changed, one read returns it whole and, being short, says it ended
+  // (no second read for the end: syscalls are dear on some VMs). A file
+  // that grew, a pipe, or a read a signal cut short reads on until the end.
+  const size_t expected = S_ISREG(info.st_mode) ? static_cast<size_t>(info.st_size) : 0;
+  contents->resize(expected + 1);
   size_t size = 0;
-  ssize_t got = 1;
-  while (size < contents->size() &&
-         (got = ReadSome(fd, contents->data() + size, contents->size() - size)) > 0) {
+  ssize_t got = 0;
+  for (;;) {
+    if (size == contents->size()) contents->resize(2 * size + (1 << 16));
+    got = ReadSome(fd, contents->data() + size, contents->size() - size);
+    if (got <= 0) break;
     size += static_cast<size_t>(got);
+    if (S_ISREG(info.st_mode) && size < contents->size() && size >= expected) break;
   }
   contents->resize(size);
-  char buffer[1 << 16];
-  while (got > 0 && (got = ReadSome(fd, buffer, sizeof(buffer))) > 0) {
-    contents->append(buffer, static_cast<size_t>(got));
-  }
   if (got < 0) return Status::IoError(path + ": read error: " + std::strerror(errno));
   return Status::Ok();
 }
