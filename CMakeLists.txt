@@ -14,8 +14,8 @@ option(TIREFIT_BUILD_TESTS "Build the test suite" ON)
 option(TIREFIT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(TIREFIT_FUZZ "Build the libFuzzer targets (needs clang; see tools/fuzz.sh)" OFF)
 option(TIREFIT_NATIVE "Tune for the build machine (-march=native)" OFF)
-option(TIREFIT_STATIC_SOLVER_LIBRARIES
-  "Link Ceres' unused sparse and LAPACK back ends from their static archives (faster start-up)" ON)
+option(TIREFIT_STATIC_ARCHIVES
+  "Link the executables' dependencies from their static archives where Debian ships them (faster start-up)" ON)
 
 find_package(Ceres 2.1 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -23,9 +23,10 @@ find_package(gflags REQUIRED)
 find_package(glog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-if(TIREFIT_STATIC_SOLVER_LIBRARIES)
-  include(cmake/StaticSolverLibraries.cmake)
+if(TIREFIT_STATIC_ARCHIVES)
+  include(cmake/StaticArchives.cmake)
   tirefit_link_solver_archives()
+  tirefit_link_logging_archives()
 endif()
 
 include(GNUInstallDirs)

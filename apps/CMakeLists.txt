@@ -38,6 +38,16 @@ if(NOT TIREFIT_SANITIZE)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
   target_sources(tirefit_cli PRIVATE malloc_conf.cc)
-  target_link_libraries(tirefit_cli PRIVATE PkgConfig::JEMALLOC)
+  # With TIREFIT_STATIC_ARCHIVES (cmake/StaticArchives.cmake) jemalloc and
+  # the C++ runtime are linked from their archives too: libstdc++ alone
+  # was 0.8 ms of the loader's time. jemalloc's malloc, defined in the
+  # executable, still serves the libraries it loads (PLplot, matio).
+  find_library(TIREFIT_JEMALLOC_ARCHIVE libjemalloc_pic.a)
+  if(TIREFIT_STATIC_ARCHIVES AND TIREFIT_JEMALLOC_ARCHIVE)
+    target_link_libraries(tirefit_cli PRIVATE ${TIREFIT_JEMALLOC_ARCHIVE} Threads::Threads ${CMAKE_DL_LIBS})
+    target_link_options(tirefit_cli PRIVATE -static-libstdc++ -static-libgcc)
+  else()
+    target_link_libraries(tirefit_cli PRIVATE PkgConfig::JEMALLOC)
+  endif()
 endif()
 install(TARGETS tirefit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,7 +2,7 @@
 # Installs every Debian package that tirefit's build, tests and benchmarks
 # need. Idempotent: installs only what is missing, and runs apt-get update
 # only then. libmetis-dev and libgfortran-12-dev: Ceres's solver back ends are
-# linked from their static archives (cmake/StaticSolverLibraries.cmake).
+# linked from their static archives (cmake/StaticArchives.cmake).
 set -euo pipefail
 
 packages=(
