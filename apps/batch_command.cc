@@ -6,11 +6,13 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <thread>
 #include <vector>
 
 #include <gflags/gflags.h>
+#include <glog/logging.h>
 
 #include "batch_progress.h"
 #include "batch_summary.h"
@@ -35,11 +37,18 @@ constexpr std::pair<const char*, const char*> kNotPerRow[] = {
 // writes.
 constexpr const char* kOutputColumns[] = {"json", "tir-out", "residuals", "plot"};
 
+struct ParsedCells;
+
 // One manifest row, ready to run or already settled (an input error, or
-// resumed from its outputs).
+// resumed from its outputs). Its flags are made from its parsed cells when
+// needed (RowParser::Complete), not kept: a Settings a row was 1.3 kB of
+// fresh memory, and its page faults were most of what preparing a batch of
+// 1000 rows cost.
 struct Job {
   const TextTable::Row* row = nullptr;
-  Settings flags;
+  const ParsedCells* cells = nullptr;
+  std::string data_key;     // DataKey of its flags
+  std::string columns_key;  // ColumnsKey of its flags
   bool run = false;
   BatchRow result;
 };
@@ -206,17 +215,26 @@ class RowParser {
     }
   }
 
-  /// The row's flags as fit parses them from a command line (the same
-  /// checks, the same messages), over fit's defaults; each fit on one thread.
-  Status Parse(const TextTable::Row& row, Settings* flags) {
+  /// The parse of the row's cells that are not its files, as fit parses
+  /// them from a command line (the same checks, the same messages) over
+  /// fit's defaults: once for each distinct set of them. Not thread-safe
+  /// (gflags' flags are the process's).
+  const ParsedCells& Cells(const TextTable::Row& row) {
     std::string key;  // the cells parsed, each after its column's index
     for (size_t j = 0; j < manifest_.columns.size(); ++j) {
       if (Parsed(row, j)) key += std::to_string(j) + '=' + row.cells[j] + '\0';
     }
     auto it = parsed_.find(key);
     if (it == parsed_.end()) it = parsed_.emplace(key, ParseCells(row)).first;
-    if (!it->second.status.ok()) return it->second.status;
-    *flags = it->second.flags;
+    return it->second;
+  }
+
+  /// The row's flags: those of `cells` (Cells of the row) with the row's
+  /// own files, checked as fit checks them; each fit on one thread. Safe
+  /// to call from several threads.
+  Status Complete(const ParsedCells& cells, const TextTable::Row& row, Settings* flags) const {
+    if (!cells.status.ok()) return cells.status;
+    *flags = cells.flags;
     for (size_t j = 0; j < manifest_.columns.size(); ++j) {
       if (file_columns_[j] != nullptr && !row.cells[j].empty()) {
         (*flags).*(file_columns_[j]->value) = row.cells[j];
@@ -289,44 +307,75 @@ bool Resume(const Settings& flags, Job* job) {
   return true;
 }
 
-// The jobs of the rows this shard runs, in manifest order.
-std::vector<Job> MakeJobs(const TextTable& manifest, const Command& fit, int shard, int shards,
-                          bool resume, int* resumed) {
+// Runs work(i) for i = 0..n−1 on up to `threads` threads (this one among
+// them), each taking the next i as it is free.
+void RunOnThreads(int threads, size_t n, const std::function<void(size_t)>& work) {
+  std::atomic<size_t> next{0};
+  auto take = [&] {
+    for (size_t i = next++; i < n; i = next++) work(i);
+  };
+  const int workers = std::max(1, static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), n)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(take);
+  take();
+  for (std::thread& thread : pool) thread.join();
+}
+
+// The flags of a job whose row MakeJobs checked.
+Settings FlagsOf(const RowParser& parser, const Job& job) {
+  Settings flags;
+  CHECK(parser.Complete(*job.cells, *job.row, &flags).ok()) << "a job's flags were checked";
+  return flags;
+}
+
+// The jobs of the rows this shard runs, in manifest order: their cells
+// parsed here, each row's flags completed and checked on the threads.
+std::vector<Job> MakeJobs(const TextTable& manifest, RowParser* parser, int shard, int shards,
+                          bool resume, int threads, int* resumed) {
   std::vector<Job> jobs;
   jobs.reserve(manifest.rows.size() / static_cast<size_t>(shards) + 1);
-  *resumed = 0;
   const int id_column = ColumnOf(manifest, "id");
-  RowParser parser(manifest, fit);
   for (size_t i = static_cast<size_t>(shard); i < manifest.rows.size();
        i += static_cast<size_t>(shards)) {
     Job job;
     job.row = &manifest.rows[i];
     job.result.id = CellAt(*job.row, id_column);
-    Status status = parser.Parse(*job.row, &job.flags);
+    job.cells = &parser->Cells(*job.row);
+    jobs.push_back(std::move(job));
+  }
+  std::vector<char> settled(jobs.size(), 0);  // resumed from its outputs
+  RunOnThreads(threads, jobs.size(), [&](size_t i) {
+    Job& job = jobs[i];
+    Settings flags;
+    const Status status = parser->Complete(*job.cells, *job.row, &flags);
     if (!status.ok()) {
       job.result.exit_code = ExitCode(status);
       job.result.status = StatusOfExitCode(job.result.exit_code);
       job.result.message = manifest.source + ":" + std::to_string(job.row->line) + ": " +
                            status.message();
-    } else if (resume && Resume(job.flags, &job)) {
-      ++*resumed;
+    } else if (resume && Resume(flags, &job)) {
+      settled[i] = 1;
     } else {
       job.run = true;
+      job.data_key = DataKey(flags);
+      job.columns_key = ColumnsKey(flags);
     }
-    jobs.push_back(std::move(job));
-  }
+  });
+  *resumed = static_cast<int>(std::count(settled.begin(), settled.end(), 1));
   return jobs;
 }
 
 // Runs `job`'s fit, its messages and report kept for its summary line, its
 // files noted in `written`.
-void RunJob(const Command& fit, DatasetCache* datasets, WrittenFiles* written, Job* job) {
+void RunJob(const Command& fit, const RowParser& parser, DatasetCache* datasets,
+            WrittenFiles* written, Job* job) {
   Console console = Console::Capturing();
   BatchRow& result = job->result;
-  const Run run{job->flags, console, datasets, &result, written};
+  const Settings flags = FlagsOf(parser, *job);
+  const Run run{flags, console, datasets, &result, written};
   const auto start = std::chrono::steady_clock::now();
   const int code = fit.run(run);
-  datasets->Release(DataKey(job->flags));
+  datasets->Release(job->data_key);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.exit_code = code;
   result.status = StatusOfExitCode(code);
@@ -342,7 +391,8 @@ void RunJob(const Command& fit, DatasetCache* datasets, WrittenFiles* written, J
 // Runs the jobs that run on `threads` threads, each taking the next job in
 // manifest order, then makes the files they wrote durable, with one flush
 // of each file system they are on.
-Status RunJobs(const Command& fit, int threads, bool show_progress, std::vector<Job>* jobs) {
+Status RunJobs(const Command& fit, const RowParser& parser, int threads, bool show_progress,
+               std::vector<Job>* jobs) {
   DatasetCache datasets;
   WrittenFiles written;
   std::vector<Job*> pending;
@@ -350,29 +400,20 @@ Status RunJobs(const Command& fit, int threads, bool show_progress, std::vector<
   std::map<std::string, std::vector<std::string>> columns_of;
   for (Job& job : *jobs) {
     if (!job.run) continue;
-    const Settings& flags = job.flags;
-    const std::string key = ColumnsKey(flags);
-    auto it = columns_of.find(key);
+    auto it = columns_of.find(job.columns_key);
     if (it == columns_of.end()) {
+      const Settings flags = FlagsOf(parser, job);
       Console quiet = Console::Capturing();
-      it = columns_of.emplace(key, ColumnsToRead(Run{flags, quiet})).first;
+      it = columns_of.emplace(job.columns_key, ColumnsToRead(Run{flags, quiet})).first;
     }
-    datasets.AddUse(DataKey(flags), it->second);
+    datasets.AddUse(job.data_key, it->second);
     pending.push_back(&job);
   }
   BatchProgress progress(static_cast<int64_t>(pending.size()), show_progress);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < pending.size(); i = next++) {
-      RunJob(fit, &datasets, &written, pending[i]);
-      progress.RowDone(pending[i]->result.exit_code != 0);
-    }
-  };
-  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(pending.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
+  RunOnThreads(threads, pending.size(), [&](size_t i) {
+    RunJob(fit, parser, &datasets, &written, pending[i]);
+    progress.RowDone(pending[i]->result.exit_code != 0);
+  });
   progress.Finish();
   return SyncFileSystems(written.paths());
 }
@@ -463,18 +504,21 @@ int RunBatch(const Run& run) {
   if (status.ok()) status = CheckColumns(manifest, fit);
   if (status.ok()) status = CheckRows(manifest, run.flags.summary);
   if (!status.ok()) return run.console.Fail(status);
+  const int threads = run.flags.threads > 0
+                          ? run.flags.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   int resumed = 0;
-  std::vector<Job> jobs = MakeJobs(manifest, fit, shard, shards, run.flags.resume, &resumed);
+  RowParser parser(manifest, fit);
+  std::vector<Job> jobs =
+      MakeJobs(manifest, &parser, shard, shards, run.flags.resume, threads, &resumed);
   if (resumed > 0) {
     run.console.Say("batch: " + std::to_string(resumed) + " of " + std::to_string(jobs.size()) +
                     " rows resumed from their outputs");
   }
-  const int threads = run.flags.threads > 0
-                          ? run.flags.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  status = RunJobs(fit, threads, run.flags.progress, &jobs);
+  status = RunJobs(fit, parser, threads, run.flags.progress, &jobs);
   if (!status.ok()) return run.console.Fail(status);
   std::vector<BatchRow> rows;
+  rows.reserve(jobs.size());
   for (Job& job : jobs) rows.push_back(std::move(job.result));
   return Report(run, rows);
 }

@@ -255,6 +255,9 @@ Status MakeFitOptions(const Run& run, FitOptions* options) {
   }
   options->max_iterations = run.flags.max_iterations;
   options->num_threads = run.flags.threads;
+  // A batch row's standard errors reach only its json report (the summary
+  // has none): without one they are not estimated, a tenth of a small fit.
+  options->compute_standard_errors = run.row == nullptr || !run.flags.json.empty();
   if (run.flags.max_iterations <= 0) return Status::InvalidInput("--max_iterations: must be > 0");
   if (run.flags.threads < 0) return Status::InvalidInput("--threads: must be >= 0");
   return Status::Ok();

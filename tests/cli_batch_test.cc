@@ -136,6 +136,12 @@ TEST_F(BatchTest, ARowFitsAsTirefitFitFitsIt) {
   EXPECT_EQ(row["params"], alone["params"]);
   EXPECT_EQ(row["chi2"], alone["chi2"]);
   EXPECT_EQ(row["iterations"], alone["iterations"]);
+  // A row with a json estimates the standard errors fit reports (a row
+  // without one skips them: its summary line has none).
+  ASSERT_TRUE(alone.contains("standard_errors"));
+  ASSERT_TRUE(row.contains("standard_errors")) << row.dump();
+  EXPECT_EQ(row["standard_errors"], alone["standard_errors"]);
+  EXPECT_EQ(row["correlation"], alone["correlation"]);
 }
 
 TEST_F(BatchTest, ResultsDoNotDependOnTheThreadCount) {
