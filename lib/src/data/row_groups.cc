@@ -76,8 +76,9 @@ struct DistinctValues {
 };
 
 // DistinctValues by scanning, or false beyond kFewDistinct values or at a
-// NaN: each row's value is looked for among those seen (the last row's
-// first), then the few found are sorted.
+// NaN: each row's value is looked for among those seen, from the last
+// row's on (rows come in runs of one condition, or cycle through the
+// conditions in order), then the few found are sorted.
 bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct) {
   std::vector<double> seen;  // in order of first appearance
   std::vector<int32_t>& of_row = distinct->of_row;
@@ -87,7 +88,13 @@ bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct
     const double v = values[r];
     if (std::isnan(v)) return false;
     if (last < 0 || seen[static_cast<size_t>(last)] != v) {
-      last = static_cast<int32_t>(std::find(seen.begin(), seen.end(), v) - seen.begin());
+      const auto after = seen.begin() + (last + 1);
+      auto found = std::find(after, seen.end(), v);
+      if (found == seen.end()) {
+        const auto before = std::find(seen.begin(), after, v);
+        if (before != after) found = before;
+      }
+      last = static_cast<int32_t>(found - seen.begin());
       if (static_cast<size_t>(last) == seen.size()) {
         if (seen.size() == kFewDistinct) return false;
         seen.push_back(v);
