@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include <gflags/gflags.h>
@@ -127,19 +128,19 @@ Status CheckColumns(const TextTable& manifest, const Command& fit) {
 // Every id present and unique; no file written by two rows, or written by
 // one and read by another, or the summary.
 Status CheckRows(const TextTable& manifest, const std::string& summary) {
-  std::map<std::string, int64_t> ids;
+  std::unordered_map<std::string, int64_t> ids;
   std::map<std::string, std::string> outputs;  // normal path -> "LINE: column"
   if (!summary.empty()) outputs[std::filesystem::path(summary).lexically_normal()] = "--summary";
   const int id_column = ColumnOf(manifest, "id");
   std::vector<int> output_columns;
   for (const char* column : kOutputColumns) output_columns.push_back(ColumnOf(manifest, column));
   for (const TextTable::Row& row : manifest.rows) {
-    const std::string line = manifest.source + ":" + std::to_string(row.line);
+    const auto line = [&] { return manifest.source + ":" + std::to_string(row.line); };
     const std::string id = CellAt(row, id_column);
-    if (id.empty()) return Status::InvalidInput(line + ": the row has no id");
+    if (id.empty()) return Status::InvalidInput(line() + ": the row has no id");
     const auto [it, fresh] = ids.emplace(id, row.line);
     if (!fresh) {
-      return Status::InvalidInput(line + ": id '" + id + "' is also the id of line " +
+      return Status::InvalidInput(line() + ": id '" + id + "' is also the id of line " +
                                   std::to_string(it->second));
     }
     for (size_t c = 0; c < output_columns.size(); ++c) {
@@ -147,9 +148,9 @@ Status CheckRows(const TextTable& manifest, const std::string& summary) {
       const std::string cell = CellAt(row, output_columns[c]);
       if (cell.empty()) continue;
       const std::string path = std::filesystem::path(cell).lexically_normal();
-      const auto [other, added] = outputs.emplace(path, line + ": " + column);
+      const auto [other, added] = outputs.emplace(path, line() + ": " + column);
       if (!added) {
-        return Status::InvalidInput(line + ": " + column + " '" + cell + "' is also written by " +
+        return Status::InvalidInput(line() + ": " + column + " '" + cell + "' is also written by " +
                                     other->second + " (one would overwrite the other)");
       }
     }
