@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 extern "C" {
 __attribute__((simd("notinbranch"))) double exp(double) noexcept;
@@ -82,8 +83,29 @@ void MagicTrickResiduals(const double* abs_x, const double* w, const double* y, 
 
 namespace {
 
+// The rows' Terms, a column each, for SumRows: held per thread and grown
+// as needed, so that no call allocates once the largest has run.
+struct TermColumns {
+  std::vector<double> log_u, t, inverse_d;
+};
+
+TermColumns* ThreadTermColumns(int n) {
+  thread_local TermColumns columns;
+  if (columns.t.size() < static_cast<size_t>(n)) {
+    columns.log_u.resize(static_cast<size_t>(n));
+    columns.t.resize(static_cast<size_t>(n));
+    columns.inverse_d.resize(static_cast<size_t>(n));
+  }
+  return &columns;
+}
+
 // The normal equations of the rows, and with kSecondOrder S too. Inlined
-// into each SIMD clone of its two callers.
+// into each SIMD clone of its two callers. The rows' exp and log come
+// first, in a loop of their own: a vector call clobbers every vector
+// register, and around each the loop of the sums would spill and reload
+// its fifteen sums (they were most of a Newton pass beside the exp and
+// log themselves). The sums then run over the stored terms in the same
+// order as before, so the results are the same bits.
 template <bool kSecondOrder>
 __attribute__((always_inline)) inline NormalEquations SumRows(const double* abs_x, const double* w,
                                                               const double* y, int n, double a,
@@ -91,11 +113,22 @@ __attribute__((always_inline)) inline NormalEquations SumRows(const double* abs_
   const double abs_a = std::fabs(a);
   const double p_over_a = a != 0.0 ? p / a : 0.0;
   const double inverse_a = a != 0.0 ? 1.0 / a : 0.0;
+  TermColumns* columns = ThreadTermColumns(n);
+  double* const log_u = columns->log_u.data();
+  double* const t = columns->t.data();
+  double* const inverse_d = columns->inverse_d.data();
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const Terms terms = TermsOf(abs_x[i], abs_a, p);
+    log_u[i] = terms.log_u;
+    t[i] = terms.t;
+    inverse_d[i] = terms.inverse_d;
+  }
   double aa = 0, ab = 0, ap = 0, bb = 0, bp = 0, pp = 0, ar = 0, br = 0, pr = 0, rr = 0;
   double raa = 0, rab = 0, rap = 0, rbp = 0, rpp = 0;
 #pragma omp simd reduction(+ : aa, ab, ap, bb, bp, pp, ar, br, pr, rr, raa, rab, rap, rbp, rpp)
   for (int i = 0; i < n; ++i) {
-    const Terms terms = TermsOf(abs_x[i], abs_a, p);
+    const Terms terms{log_u[i], t[i], inverse_d[i]};
     const Row row = RowOf(terms, w[i], y[i], p_over_a, b);
     aa += row.ja * row.ja;
     ab += row.ja * row.jb;
