@@ -330,24 +330,21 @@ Settings FlagsOf(const RowParser& parser, const Job& job) {
 }
 
 // The jobs of the rows this shard runs, in manifest order: their cells
-// parsed here, each row's flags completed and checked on the threads.
+// parsed, their flags completed and checked. (On one thread: handing half
+// of 1000 rows to a second thread took longer than the rows took.)
 std::vector<Job> MakeJobs(const TextTable& manifest, RowParser* parser, int shard, int shards,
-                          bool resume, int threads, int* resumed) {
+                          bool resume, int* resumed) {
   std::vector<Job> jobs;
   jobs.reserve(manifest.rows.size() / static_cast<size_t>(shards) + 1);
+  *resumed = 0;
   const int id_column = ColumnOf(manifest, "id");
+  Settings flags;
   for (size_t i = static_cast<size_t>(shard); i < manifest.rows.size();
        i += static_cast<size_t>(shards)) {
     Job job;
     job.row = &manifest.rows[i];
     job.result.id = CellAt(*job.row, id_column);
     job.cells = &parser->Cells(*job.row);
-    jobs.push_back(std::move(job));
-  }
-  std::vector<char> settled(jobs.size(), 0);  // resumed from its outputs
-  RunOnThreads(threads, jobs.size(), [&](size_t i) {
-    Job& job = jobs[i];
-    Settings flags;
     const Status status = parser->Complete(*job.cells, *job.row, &flags);
     if (!status.ok()) {
       job.result.exit_code = ExitCode(status);
@@ -355,14 +352,14 @@ std::vector<Job> MakeJobs(const TextTable& manifest, RowParser* parser, int shar
       job.result.message = manifest.source + ":" + std::to_string(job.row->line) + ": " +
                            status.message();
     } else if (resume && Resume(flags, &job)) {
-      settled[i] = 1;
+      ++*resumed;
     } else {
       job.run = true;
       job.data_key = DataKey(flags);
       job.columns_key = ColumnsKey(flags);
     }
-  });
-  *resumed = static_cast<int>(std::count(settled.begin(), settled.end(), 1));
+    jobs.push_back(std::move(job));
+  }
   return jobs;
 }
 
@@ -510,8 +507,7 @@ int RunBatch(const Run& run) {
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   int resumed = 0;
   RowParser parser(manifest, fit);
-  std::vector<Job> jobs =
-      MakeJobs(manifest, &parser, shard, shards, run.flags.resume, threads, &resumed);
+  std::vector<Job> jobs = MakeJobs(manifest, &parser, shard, shards, run.flags.resume, &resumed);
   if (resumed > 0) {
     run.console.Say("batch: " + std::to_string(resumed) + " of " + std::to_string(jobs.size()) +
                     " rows resumed from their outputs");

@@ -9,7 +9,6 @@ std::string DatasetCache::Key(const std::string& path, const std::string& option
 }
 
 void DatasetCache::AddUse(const std::string& key, const std::vector<std::string>& columns) {
-  std::lock_guard<std::mutex> lock(mutex_);
   std::unique_ptr<Entry>& entry = entries_[key];
   if (entry == nullptr) entry = std::make_unique<Entry>();
   ++entry->uses;
@@ -17,41 +16,33 @@ void DatasetCache::AddUse(const std::string& key, const std::vector<std::string>
   entry->columns.insert(columns.begin(), columns.end());
 }
 
-DatasetCache::Entry* DatasetCache::Find(const std::string& key) {
-  std::lock_guard<std::mutex> lock(mutex_);
+DatasetCache::Entry* DatasetCache::Find(const std::string& key) const {
   const auto it = entries_.find(key);
-  CHECK(it != entries_.end()) << "DatasetCache::Get of a key without AddUse";
+  CHECK(it != entries_.end()) << "DatasetCache: a key without AddUse";
   return it->second.get();
 }
 
 Status DatasetCache::Get(const std::string& key, const std::string& path,
                          const DataFileOptions& options, std::shared_ptr<const Dataset>* dataset) {
   Entry* entry = Find(key);
-  {
-    std::lock_guard<std::mutex> reading(entry->reading);
-    if (!entry->read) {
-      DataFileOptions kept = options;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        kept.columns.clear();
-        if (!entry->every_column) kept.columns.assign(entry->columns.begin(), entry->columns.end());
-      }
-      auto read = std::make_shared<Dataset>();
-      entry->status = ReadDataFile(path, kept, read.get());
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (entry->status.ok()) entry->dataset = std::move(read);
-      entry->read = true;
-    }
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(entry->mutex);
   CHECK(entry->uses > 0) << "DatasetCache::Get after the last Release";
+  if (!entry->read) {
+    DataFileOptions kept = options;
+    kept.columns.clear();
+    if (!entry->every_column) kept.columns.assign(entry->columns.begin(), entry->columns.end());
+    auto read = std::make_shared<Dataset>();
+    entry->status = ReadDataFile(path, kept, read.get());
+    if (entry->status.ok()) entry->dataset = std::move(read);
+    entry->read = true;
+  }
   *dataset = entry->dataset;
   return entry->status;
 }
 
 void DatasetCache::Release(const std::string& key) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Entry* entry = entries_.at(key).get();
+  Entry* entry = Find(key);
+  std::lock_guard<std::mutex> lock(entry->mutex);
   CHECK(entry->uses > 0) << "DatasetCache::Release without a use";
   if (--entry->uses == 0) entry->dataset.reset();
 }

@@ -14,6 +14,7 @@ namespace tirefit::cli {
 class WrittenFiles {
  public:
   void Add(const std::vector<std::string>& paths) {
+    if (paths.empty()) return;  // most rows of a programme write nothing
     std::lock_guard<std::mutex> lock(mutex_);
     paths_.insert(paths_.end(), paths.begin(), paths.end());
   }
