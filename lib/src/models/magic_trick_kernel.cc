@@ -214,8 +214,8 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
     // cost is then rounded as the cost at the same point with the Jacobian
     // is, and Ceres' tolerance tests compare like with like.
     const int k = static_cast<int>(parameters_.free.size());
-    const Eigen::MatrixXd jtj = FreeSubmatrix(sums.jtj);
-    Eigen::VectorXd jtr(k);
+    const SquareMatrix<kSmallBlock> jtj = FreeSubmatrix(sums.jtj);
+    ColumnVector<kSmallBlock> jtr(k);
     for (int i = 0; i < k; ++i) jtr[i] = sums.jtr[parameters_.free[static_cast<size_t>(i)]];
     double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
     if (curvature_ == Curvature::kFull) {
@@ -229,11 +229,11 @@ class NormalEquationsBlockCost final : public ceres::CostFunction {
  private:
   // The free parameters' rows and columns of a symmetric 3 × 3 matrix held
   // as its upper triangle (00, 01, 02, 11, 12, 22).
-  Eigen::MatrixXd FreeSubmatrix(const double (&upper)[6]) const {
+  SquareMatrix<kSmallBlock> FreeSubmatrix(const double (&upper)[6]) const {
     static constexpr int kIndex[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
     const std::vector<int>& free = parameters_.free;
     const int k = static_cast<int>(free.size());
-    Eigen::MatrixXd m(k, k);
+    SquareMatrix<kSmallBlock> m(k, k);
     for (int i = 0; i < k; ++i) {
       for (int j = 0; j < k; ++j) {
         m(i, j) = upper[kIndex[free[static_cast<size_t>(i)]][free[static_cast<size_t>(j)]]];

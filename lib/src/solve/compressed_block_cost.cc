@@ -57,22 +57,26 @@ bool CompressedBlockCost::Evaluate(double const* const* parameters, double* resi
 namespace {
 
 // D with D² = diag(m) (1 where that is not > 0): the equilibration of m.
-Eigen::VectorXd EquilibrationOf(const Eigen::MatrixXd& m) {
-  Eigen::VectorXd d(m.rows());
+template <int kMax>
+ColumnVector<kMax> EquilibrationOf(const SquareMatrix<kMax>& m) {
+  ColumnVector<kMax> d(m.rows());
   for (int i = 0; i < m.rows(); ++i) d[i] = m(i, i) > 0.0 ? std::sqrt(m(i, i)) : 1.0;
   return d;
 }
 
 // D⁻¹·m·D⁻¹.
-Eigen::MatrixXd Equilibrated(const Eigen::MatrixXd& m, const Eigen::VectorXd& d) {
+template <int kMax>
+SquareMatrix<kMax> Equilibrated(const SquareMatrix<kMax>& m, const ColumnVector<kMax>& d) {
   return d.cwiseInverse().asDiagonal() * m * d.cwiseInverse().asDiagonal();
 }
 
 // R_s with R_sᵀ·R_s = D⁻¹·m·D⁻¹ and c = R_s⁻ᵀ·D⁻¹·Jᵀr by Cholesky, or false
 // where m is not positive definite to working precision.
-bool FactorCholesky(const Eigen::MatrixXd& m, const Eigen::VectorXd& d, const Eigen::VectorXd& jtr,
-                    Eigen::MatrixXd* r_factor, Eigen::VectorXd* c) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(Equilibrated(m, d));
+template <int kMax>
+bool FactorCholesky(const SquareMatrix<kMax>& m, const ColumnVector<kMax>& d,
+                    const ColumnVector<kMax>& jtr, SquareMatrix<kMax>* r_factor,
+                    ColumnVector<kMax>* c) {
+  const Eigen::LLT<SquareMatrix<kMax>> llt(Equilibrated(m, d));
   if (llt.info() != Eigen::Success) return false;
   *r_factor = llt.matrixU();
   *c = llt.matrixL().solve(jtr.cwiseQuotient(d));
@@ -80,14 +84,16 @@ bool FactorCholesky(const Eigen::MatrixXd& m, const Eigen::VectorXd& d, const Ei
 }
 
 // Whether D⁻¹·m·D⁻¹ is positive definite to working precision.
-bool PositiveDefinite(const Eigen::MatrixXd& m, const Eigen::VectorXd& d) {
-  return Eigen::LLT<Eigen::MatrixXd>(Equilibrated(m, d)).info() == Eigen::Success;
+template <int kMax>
+bool PositiveDefinite(const SquareMatrix<kMax>& m, const ColumnVector<kMax>& d) {
+  return Eigen::LLT<SquareMatrix<kMax>>(Equilibrated(m, d)).info() == Eigen::Success;
 }
 
 // The k + 1 residuals (c, √max(0, rᵀr − ‖c‖²)) and, when `jacobian` is
 // not null, the row-major (k + 1) × k matrix [R_s·D; 0].
-void WriteCompressed(const Eigen::MatrixXd& r_factor, const Eigen::VectorXd& d,
-                     const Eigen::VectorXd& c, double rtr, double* residuals, double* jacobian) {
+template <int kMax>
+void WriteCompressed(const SquareMatrix<kMax>& r_factor, const ColumnVector<kMax>& d,
+                     const ColumnVector<kMax>& c, double rtr, double* residuals, double* jacobian) {
   const int k = static_cast<int>(c.size());
   Eigen::Map<Eigen::VectorXd>(residuals, k) = c;
   residuals[k] = std::sqrt(std::max(0.0, rtr - c.squaredNorm()));
@@ -100,20 +106,21 @@ void WriteCompressed(const Eigen::MatrixXd& r_factor, const Eigen::VectorXd& d,
 
 }  // namespace
 
-void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
-                             double* residuals, double* jacobian) {
+template <int kMax>
+void CompressNormalEquations(const SquareMatrix<kMax>& jtj, const ColumnVector<kMax>& jtr,
+                             double rtr, double* residuals, double* jacobian) {
   const int k = static_cast<int>(jtj.rows());
   // Factor the equilibrated D⁻¹·JᵀJ·D⁻¹ (D² = diag JᵀJ): coefficients of
   // very different sizes (a Magic Formula's stiffness and its shifts) would
   // otherwise leave JᵀJ too ill-conditioned for Cholesky in doubles. Then
   // R = R_s·D and c = R_s⁻ᵀ·D⁻¹·Jᵀr.
-  const Eigen::VectorXd d = EquilibrationOf(jtj);
-  Eigen::MatrixXd r_factor = Eigen::MatrixXd::Zero(k, k);
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(k);
+  const ColumnVector<kMax> d = EquilibrationOf(jtj);
+  SquareMatrix<kMax> r_factor = SquareMatrix<kMax>::Zero(k, k);
+  ColumnVector<kMax> c = ColumnVector<kMax>::Zero(k);
   if (!FactorCholesky(jtj, d, jtr, &r_factor, &c)) {
-    const Eigen::VectorXd scaled_jtr = jtr.cwiseQuotient(d);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Equilibrated(jtj, d));
-    const Eigen::VectorXd& lambda = eigen.eigenvalues();
+    const ColumnVector<kMax> scaled_jtr = jtr.cwiseQuotient(d);
+    const Eigen::SelfAdjointEigenSolver<SquareMatrix<kMax>> eigen(Equilibrated(jtj, d));
+    const ColumnVector<kMax>& lambda = eigen.eigenvalues();
     const double cutoff = 1e-14 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
     for (int i = 0; i < k; ++i) {
       if (lambda[i] <= cutoff) continue;
@@ -125,13 +132,14 @@ void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& 
   WriteCompressed(r_factor, d, c, rtr, residuals, jacobian);
 }
 
-bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& second_order,
-                         const Eigen::VectorXd& jtr, double rtr, double* residuals,
+template <int kMax>
+bool CompressFullHessian(const SquareMatrix<kMax>& jtj, const SquareMatrix<kMax>& second_order,
+                         const ColumnVector<kMax>& jtr, double rtr, double* residuals,
                          double* jacobian) {
-  const Eigen::MatrixXd hessian = jtj + second_order;
-  const Eigen::VectorXd d = EquilibrationOf(hessian);
-  Eigen::MatrixXd r_factor;
-  Eigen::VectorXd c;
+  const SquareMatrix<kMax> hessian = jtj + second_order;
+  const ColumnVector<kMax> d = EquilibrationOf(hessian);
+  SquareMatrix<kMax> r_factor;
+  ColumnVector<kMax> c;
   // Newton's curvature only where it stays within a factor 2 of Gauss-
   // Newton's in every direction, ½·JᵀJ < H < 2·JᵀJ (S a correction: the
   // eigenvalues of (JᵀJ)⁻¹·S, whose largest magnitude is Gauss-Newton's
@@ -141,7 +149,8 @@ bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& seco
   // positive definite makes H so: a diagonal of H that is not > 0, where
   // D holds 1, fails that test.) And ‖c‖² = (Jᵀr)ᵀ·H⁻¹·Jᵀr must not exceed
   // rᵀr, or the block's cost would not be ½rᵀr; a NaN fails that test.
-  if (!PositiveDefinite(hessian - 0.5 * jtj, d) || !PositiveDefinite(2.0 * jtj - hessian, d) ||
+  if (!PositiveDefinite<kMax>(hessian - 0.5 * jtj, d) ||
+      !PositiveDefinite<kMax>(2.0 * jtj - hessian, d) ||
       !FactorCholesky(hessian, d, jtr, &r_factor, &c) || !(c.squaredNorm() <= rtr)) {
     CompressNormalEquations(jtj, jtr, rtr, residuals, jacobian);
     return false;
@@ -149,6 +158,20 @@ bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& seco
   WriteCompressed(r_factor, d, c, rtr, residuals, jacobian);
   return true;
 }
+
+template void CompressNormalEquations<Eigen::Dynamic>(const Eigen::MatrixXd&,
+                                                      const Eigen::VectorXd&, double, double*,
+                                                      double*);
+template void CompressNormalEquations<kSmallBlock>(const SquareMatrix<kSmallBlock>&,
+                                                   const ColumnVector<kSmallBlock>&, double,
+                                                   double*, double*);
+template bool CompressFullHessian<Eigen::Dynamic>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                                  const Eigen::VectorXd&, double, double*,
+                                                  double*);
+template bool CompressFullHessian<kSmallBlock>(const SquareMatrix<kSmallBlock>&,
+                                               const SquareMatrix<kSmallBlock>&,
+                                               const ColumnVector<kSmallBlock>&, double, double*,
+                                               double*);
 
 void AddBlock(ceres::CostFunction* cost, bool compress, double* params, ceres::Problem* problem,
               ceres::LossFunction* loss) {

@@ -41,6 +41,19 @@ class CompressedBlockCost final : public ceres::CostFunction {
   std::unique_ptr<ceres::CostFunction> inner_;
 };
 
+/// A k × k matrix and a k-vector, k at most kMax: without a heap allocation
+/// when kMax is a number, any k (Eigen::MatrixXd, Eigen::VectorXd) when it
+/// is Eigen::Dynamic. A compression makes some thirty of them, and as
+/// MatrixXd those were most of the allocations of a small fit.
+template <int kMax>
+using SquareMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMax, kMax>;
+template <int kMax>
+using ColumnVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMax, 1>;
+
+/// The largest block the compressions below hold without allocating (the
+/// Magic Trick's A, B and P); they serve any size as Eigen::Dynamic.
+constexpr int kSmallBlock = 3;
+
 /// The compressed residuals of a block from its normal equations: with
 /// RᵀR = JᵀJ (Cholesky; where JᵀJ is singular, R = Λ^½·Vᵀ from its
 /// eigen-decomposition, zero rows for zero eigenvalues), writes the k + 1
@@ -49,8 +62,10 @@ class CompressedBlockCost final : public ceres::CostFunction {
 /// when the kernel can sum JᵀJ without forming J. JᵀJ is equilibrated by
 /// its diagonal before it is factored, so that only the correlation of the
 /// parameters, not their scales, costs the normal equations digits.
-void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double rtr,
-                             double* residuals, double* jacobian);
+/// Instantiated for kMax = Eigen::Dynamic and kSmallBlock.
+template <int kMax>
+void CompressNormalEquations(const SquareMatrix<kMax>& jtj, const ColumnVector<kMax>& jtr,
+                             double rtr, double* residuals, double* jacobian);
 
 /// Newton's model of the block in the same form: R with RᵀR = H = JᵀJ + S,
 /// the Hessian of ½rᵀr (S = Σ r·∇²r, its second-order term), and c =
@@ -64,8 +79,10 @@ void CompressNormalEquations(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& 
 /// from the optimum, along a valley of parameters the data hardly tell
 /// apart) the block is compressed as CompressNormalEquations does and false
 /// is returned.
-bool CompressFullHessian(const Eigen::MatrixXd& jtj, const Eigen::MatrixXd& second_order,
-                         const Eigen::VectorXd& jtr, double rtr, double* residuals,
+/// Instantiated for kMax = Eigen::Dynamic and kSmallBlock.
+template <int kMax>
+bool CompressFullHessian(const SquareMatrix<kMax>& jtj, const SquareMatrix<kMax>& second_order,
+                         const ColumnVector<kMax>& jtr, double rtr, double* residuals,
                          double* jacobian);
 
 /// Adds `cost` (one parameter block, `params`) to `problem`, compressed when
