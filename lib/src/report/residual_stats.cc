@@ -43,9 +43,12 @@ struct Accumulator {
 // the largest |y| of its channel in its row group.
 bool NearPeak(double y, double peak) { return peak > 0.0 && std::abs(y) >= 0.8 * peak; }
 
-// 100·|r|/|y| near a peak, else 0: what Accumulator::Add takes.
+// 100·|r|/|y| near a peak, else 0: what Accumulator::Add takes. A
+// quotient is formed on every row and then chosen, so that no branch
+// depends on the data.
 double PercentNearPeak(double residual, double y, bool near_peak) {
-  return near_peak ? 100.0 * std::abs(residual) / std::abs(y) : 0.0;
+  const double percent = 100.0 * std::abs(residual) / (near_peak ? std::abs(y) : 1.0);
+  return near_peak ? percent : 0.0;
 }
 
 // Largest |y| of each channel in each row group: the peaks of the curves.
