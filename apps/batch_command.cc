@@ -13,7 +13,6 @@
 #include <vector>
 
 #include <gflags/gflags.h>
-#include <glog/logging.h>
 
 #include "batch_progress.h"
 #include "batch_summary.h"
@@ -42,7 +41,7 @@ struct ParsedCells;
 
 // One manifest row, ready to run or already settled (an input error, or
 // resumed from its outputs). Its flags are made from its parsed cells when
-// needed (RowParser::Complete), not kept: a Settings a row was 1.3 kB of
+// needed (RowParser::Flags), not kept: a Settings a row was 1.3 kB of
 // fresh memory, and its page faults were most of what preparing a batch of
 // 1000 rows cost.
 struct Job {
@@ -231,21 +230,26 @@ class RowParser {
   }
 
   /// The row's flags: those of `cells` (Cells of the row) with the row's
-  /// own files, checked as fit checks them; each fit on one thread. Safe
-  /// to call from several threads.
-  Status Complete(const ParsedCells& cells, const TextTable::Row& row, Settings* flags) const {
-    if (!cells.status.ok()) return cells.status;
-    *flags = cells.flags;
+  /// own files; each fit on one thread. Safe to call from several threads.
+  Settings Flags(const ParsedCells& cells, const TextTable::Row& row) const {
+    Settings flags = cells.flags;
     for (size_t j = 0; j < manifest_.columns.size(); ++j) {
       if (file_columns_[j] != nullptr && !row.cells[j].empty()) {
-        (*flags).*(file_columns_[j]->value) = row.cells[j];
+        flags.*(file_columns_[j]->value) = row.cells[j];
       }
     }
-    if (flags->data.empty()) return Status::InvalidInput("data: empty (required)");
-    if (flags->data == "-") {
+    return flags;
+  }
+
+  /// Whether the row's cells parsed and its flags (Flags of the row) pass
+  /// fit's checks.
+  Status Check(const ParsedCells& cells, const Settings& flags) const {
+    if (!cells.status.ok()) return cells.status;
+    if (flags.data.empty()) return Status::InvalidInput("data: empty (required)");
+    if (flags.data == "-") {
       return Status::InvalidInput("data: '-' (standard input) is not a batch row's file");
     }
-    return CheckOutputsAreNotInputs(fit_, *flags);
+    return CheckOutputsAreNotInputs(fit_, flags);
   }
 
  private:
@@ -322,13 +326,6 @@ void RunOnThreads(int threads, size_t n, const std::function<void(size_t)>& work
   for (std::thread& thread : pool) thread.join();
 }
 
-// The flags of a job whose row MakeJobs checked.
-Settings FlagsOf(const RowParser& parser, const Job& job) {
-  Settings flags;
-  CHECK(parser.Complete(*job.cells, *job.row, &flags).ok()) << "a job's flags were checked";
-  return flags;
-}
-
 // The jobs of the rows this shard runs, in manifest order: their cells
 // parsed, their flags completed and checked. (On one thread: handing half
 // of 1000 rows to a second thread took longer than the rows took.)
@@ -345,7 +342,8 @@ std::vector<Job> MakeJobs(const TextTable& manifest, RowParser* parser, int shar
     job.row = &manifest.rows[i];
     job.result.id = CellAt(*job.row, id_column);
     job.cells = &parser->Cells(*job.row);
-    const Status status = parser->Complete(*job.cells, *job.row, &flags);
+    flags = parser->Flags(*job.cells, *job.row);
+    const Status status = parser->Check(*job.cells, flags);
     if (!status.ok()) {
       job.result.exit_code = ExitCode(status);
       job.result.status = StatusOfExitCode(job.result.exit_code);
@@ -369,7 +367,7 @@ void RunJob(const Command& fit, const RowParser& parser, DatasetCache* datasets,
             WrittenFiles* written, Job* job) {
   Console console = Console::Capturing();
   BatchRow& result = job->result;
-  const Settings flags = FlagsOf(parser, *job);
+  const Settings flags = parser.Flags(*job->cells, *job->row);
   const Run run{flags, console, datasets, &result, written};
   const auto start = std::chrono::steady_clock::now();
   const int code = fit.run(run);
@@ -400,7 +398,7 @@ Status RunJobs(const Command& fit, const RowParser& parser, int threads, bool sh
     if (!job.run) continue;
     auto it = columns_of.find(job.columns_key);
     if (it == columns_of.end()) {
-      const Settings flags = FlagsOf(parser, job);
+      const Settings flags = parser.Flags(*job.cells, *job.row);
       Console quiet = Console::Capturing();
       it = columns_of.emplace(job.columns_key, ColumnsToRead(Run{flags, quiet})).first;
     }

@@ -116,7 +116,8 @@ constexpr FileSetting kOutputFlags[] = {{"json", &Settings::json},
 // it is unset or it is standard input or output ("-").
 std::string FileOf(const Command& command, const Settings& flags, const FileSetting& flag) {
   const std::string& value = flags.*flag.value;
-  return Takes(command, flag.flag) && value != "-" ? value : "";
+  if (value.empty() || value == "-") return "";  // most are unset: no search of the flags
+  return Takes(command, flag.flag) ? value : "";
 }
 
 std::string Dashed(std::string name) {
