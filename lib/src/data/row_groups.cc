@@ -67,12 +67,12 @@ namespace {
 constexpr size_t kFewDistinct = 32;
 
 // The distinct values of `values` in ascending order (NaN last, each NaN
-// apart) with their counts, and per row the index of its value among them
-// (NaN: -1).
+// apart) with their counts, and, when they were found by scanning, per row
+// the index of its value among them.
 struct DistinctValues {
   std::vector<double> values;
   std::vector<int64_t> counts;
-  std::vector<int32_t> of_row;
+  std::vector<int32_t> of_row;  // empty when sorted
 };
 
 // DistinctValues by scanning, or false beyond kFewDistinct values or at a
@@ -82,7 +82,8 @@ struct DistinctValues {
 bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct) {
   std::vector<double> seen;  // in order of first appearance
   std::vector<int32_t>& of_row = distinct->of_row;
-  of_row.resize(values.size());
+  of_row.clear();
+  of_row.reserve(values.size());  // no page touched before a row is scanned
   int32_t last = -1;
   for (size_t r = 0; r < values.size(); ++r) {
     const double v = values[r];
@@ -100,7 +101,7 @@ bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct
         seen.push_back(v);
       }
     }
-    of_row[r] = last;
+    of_row.push_back(last);
   }
   std::vector<int32_t> order(seen.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int32_t>(i);
@@ -121,9 +122,8 @@ bool ScanFewDistinct(const std::vector<double>& values, DistinctValues* distinct
   return true;
 }
 
-// DistinctValues of any values: sorted (NaN last: a strict weak order even
-// for values no caller should pass), then each row's value found by
-// bisection.
+// DistinctValues of any values, sorted (NaN last: a strict weak order even
+// for values no caller should pass); no of_row.
 DistinctValues SortDistinct(const std::vector<double>& values) {
   DistinctValues distinct;
   std::vector<double> sorted = values;
@@ -136,11 +136,6 @@ DistinctValues SortDistinct(const std::vector<double>& values) {
       distinct.values.push_back(sorted[i]);
       distinct.counts.push_back(1);
     }
-  }
-  distinct.of_row.resize(values.size());
-  for (size_t r = 0; r < values.size(); ++r) {
-    const auto at = std::lower_bound(distinct.values.begin(), distinct.values.end(), values[r], before);
-    distinct.of_row[r] = std::isnan(values[r]) ? -1 : static_cast<int32_t>(at - distinct.values.begin());
   }
   return distinct;
 }
@@ -158,10 +153,12 @@ double ValueAtRank(const DistinctValues& distinct, size_t begin, int64_t rank) {
 std::vector<double> ClusterLevels(const std::vector<double>& values, double tolerance,
                                   std::vector<int32_t>* level) {
   DistinctValues distinct;
-  if (!ScanFewDistinct(values, &distinct)) distinct = SortDistinct(values);
+  const bool scanned = ScanFewDistinct(values, &distinct);
+  if (!scanned) distinct = SortDistinct(values);
   // Clusters of neighbouring distinct values no more than `tolerance` apart
   // (equal values are 0 apart: the same clusters as of the sorted values).
   std::vector<double> levels;
+  std::vector<double> lowest;  // per cluster, its first value
   std::vector<int32_t> cluster_of(distinct.values.size());
   for (size_t begin = 0; begin < distinct.values.size();) {
     size_t end = begin + 1;
@@ -173,15 +170,23 @@ std::vector<double> ClusterLevels(const std::vector<double>& values, double tole
     levels.push_back(n % 2 == 1 ? ValueAtRank(distinct, begin, n / 2)
                                 : 0.5 * (ValueAtRank(distinct, begin, n / 2 - 1) +
                                          ValueAtRank(distinct, begin, n / 2)));
+    lowest.push_back(distinct.values[begin]);
     for (size_t i = begin; i < end; ++i) cluster_of[i] = static_cast<int32_t>(levels.size()) - 1;
     begin = end;
   }
   level->resize(values.size());
   for (size_t r = 0; r < values.size(); ++r) {
-    // A NaN: the last cluster, where the sort put it.
-    const int32_t index = distinct.of_row[r];
-    (*level)[r] = index < 0 ? static_cast<int32_t>(levels.size()) - 1
-                            : cluster_of[static_cast<size_t>(index)];
+    if (scanned) {
+      (*level)[r] = cluster_of[static_cast<size_t>(distinct.of_row[r])];
+      continue;
+    }
+    // The last cluster whose lowest value is not above values[r], found by
+    // bisection among the clusters (not the distinct values, which for a
+    // measured load are about as many as the rows); a NaN: the last
+    // cluster, where the sort put it.
+    const auto after = std::upper_bound(lowest.begin(), lowest.end(), values[r]);
+    (*level)[r] = std::isnan(values[r]) ? static_cast<int32_t>(lowest.size()) - 1
+                                        : static_cast<int32_t>(after - lowest.begin()) - 1;
   }
   return levels;
 }
