@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "util/enum_names.h"
 #include "util/numbers.h"
 #include "util/split.h"
 
@@ -17,13 +18,8 @@ const char* BinWeightingToString(BinWeighting weighting) {
 }
 
 bool StringToBinWeighting(const std::string& text, BinWeighting* weighting) {
-  for (BinWeighting candidate : {BinWeighting::kNone, BinWeighting::kEqual, BinWeighting::kPeak}) {
-    if (text == BinWeightingToString(candidate)) {
-      *weighting = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, {BinWeighting::kNone, BinWeighting::kEqual, BinWeighting::kPeak},
+                      BinWeightingToString, weighting);
 }
 
 Status ReadWeightColumn(const Dataset& dataset, const std::string& column, TireData* data) {

@@ -9,6 +9,7 @@
 #include "tirefit/io/mat_file.h"
 #include "tirefit/io/ttc_file.h"
 #include "tirefit/io/units.h"
+#include "util/enum_names.h"
 #include "util/split.h"
 
 namespace tirefit {
@@ -124,14 +125,9 @@ const char* DataFormatToString(DataFormat format) {
 }
 
 bool StringToDataFormat(const std::string& text, DataFormat* format) {
-  for (DataFormat candidate :
-       {DataFormat::kAuto, DataFormat::kCsv, DataFormat::kTtc, DataFormat::kMat}) {
-    if (text == DataFormatToString(candidate)) {
-      *format = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text,
+                      {DataFormat::kAuto, DataFormat::kCsv, DataFormat::kTtc, DataFormat::kMat},
+                      DataFormatToString, format);
 }
 
 bool DataFileOptions::IsValid(std::string* error) const { return csv.IsValid(error); }

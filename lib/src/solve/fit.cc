@@ -15,6 +15,7 @@
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
+#include "util/enum_names.h"
 #include "util/numbers.h"
 #include "util/parallel.h"
 
@@ -238,13 +239,8 @@ const char* LinearSolverToString(LinearSolver solver) {
 }
 
 bool StringToLinearSolver(const std::string& text, LinearSolver* solver) {
-  for (LinearSolver candidate : {LinearSolver::kDenseQr, LinearSolver::kDenseNormalCholesky}) {
-    if (text == LinearSolverToString(candidate)) {
-      *solver = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, {LinearSolver::kDenseQr, LinearSolver::kDenseNormalCholesky},
+                      LinearSolverToString, solver);
 }
 
 bool FitOptions::IsValid(std::string* error) const {

@@ -8,6 +8,7 @@
 
 #include "models/fast_kernel.h"
 #include "solve/compressed_block_cost.h"
+#include "util/enum_names.h"
 #include "util/numbers.h"
 #include "util/parallel.h"
 
@@ -367,13 +368,8 @@ const char* CurvatureToString(Curvature curvature) {
 }
 
 bool StringToCurvature(const std::string& text, Curvature* curvature) {
-  for (Curvature candidate : {Curvature::kFull, Curvature::kGaussNewton}) {
-    if (text == CurvatureToString(candidate)) {
-      *curvature = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, {Curvature::kFull, Curvature::kGaussNewton},
+                      CurvatureToString, curvature);
 }
 
 void Objective::AddResidualBlocks(const std::vector<double>& params, double* free_values,

@@ -4,6 +4,8 @@
 
 #include <ceres/loss_function.h>
 
+#include "util/enum_names.h"
+
 namespace tirefit {
 namespace {
 
@@ -24,13 +26,7 @@ const char* LossKindToString(LossKind kind) {
 }
 
 bool StringToLossKind(const std::string& text, LossKind* kind) {
-  for (LossKind candidate : kLossKinds) {
-    if (text == LossKindToString(candidate)) {
-      *kind = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, kLossKinds, LossKindToString, kind);
 }
 
 std::string LossKindList() {
@@ -44,13 +40,8 @@ const char* RobustLayoutToString(RobustLayout layout) {
 }
 
 bool StringToRobustLayout(const std::string& text, RobustLayout* layout) {
-  for (RobustLayout candidate : {RobustLayout::kReweighted, RobustLayout::kPerRowLoss}) {
-    if (text == RobustLayoutToString(candidate)) {
-      *layout = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, {RobustLayout::kReweighted, RobustLayout::kPerRowLoss},
+                      RobustLayoutToString, layout);
 }
 
 bool LossOptions::IsValid(std::string* error) const {

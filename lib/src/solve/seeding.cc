@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "tirefit/solve/grid_search.h"
+#include "util/enum_names.h"
 #include "util/parallel.h"
 
 namespace tirefit {
@@ -117,13 +118,7 @@ const char* SeedingToString(Seeding seeding) {
 }
 
 bool StringToSeeding(const std::string& text, Seeding* seeding) {
-  for (Seeding candidate : {Seeding::kDefault, Seeding::kNone}) {
-    if (text == SeedingToString(candidate)) {
-      *seeding = candidate;
-      return true;
-    }
-  }
-  return false;
+  return EnumFromName(text, {Seeding::kDefault, Seeding::kNone}, SeedingToString, seeding);
 }
 
 bool SeedingOptions::IsValid(std::string* error) const {
