@@ -63,15 +63,13 @@ bool GaussNewtonHessian(ceres::Problem* problem, double* free_values, Eigen::Mat
   std::vector<ceres::ResidualBlockId> blocks;
   problem->GetResidualBlocks(&blocks);
   *jtj = Eigen::MatrixXd::Zero(m, m);
-  std::vector<double> residuals;
   std::vector<double> jacobian;
   for (const ceres::ResidualBlockId block : blocks) {
     const int rows = problem->GetCostFunctionForResidualBlock(block)->num_residuals();
-    residuals.resize(static_cast<size_t>(rows));
     jacobian.resize(static_cast<size_t>(rows) * static_cast<size_t>(m));
     double* jacobians[] = {jacobian.data()};
     double cost = 0.0;
-    if (!problem->EvaluateResidualBlock(block, true, &cost, residuals.data(), jacobians) ||
+    if (!problem->EvaluateResidualBlock(block, true, &cost, nullptr, jacobians) ||
         !std::isfinite(cost)) {
       return false;
     }
