@@ -88,7 +88,8 @@ Status MakeStart(const Run& run, const Inputs& inputs, std::vector<double>* star
 /// --start, --threads and --progress.
 Status MakeGridOptions(const Run& run, const Inputs& inputs, GridSearchOptions* options);
 
-/// Fit options from --linear_solver, --curvature, --max_iterations and --threads.
+/// Fit options from --linear_solver, --curvature, --max_iterations and --threads;
+/// a batch row without --json skips the standard errors.
 Status MakeFitOptions(const Run& run, FitOptions* options);
 
 /// Checks --format before any work is done.
